@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(fineplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(FINEPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FINEPLAN_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(FINEPLAN_BUILD_BENCH "Build the Google Benchmark programs" ON)
+set(FINEPLAN_ARITHMETIC "exact" CACHE STRING "Arithmetic policy of the `fineplan` binary: exact or float")
+set_property(CACHE FINEPLAN_ARITHMETIC PROPERTY STRINGS exact float)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# CGAL 5.5 is header-only; its config brings GMP and MPFR (and -frounding-math).
+find_package(CGAL 5.5 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+
+if(FINEPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# One function instead of copied blocks: a library target per top-level folder,
+# warnings PRIVATE, the include root PUBLIC.
+function(fineplan_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(fineplan_${name} STATIC ${ARG_SOURCES})
+  add_library(fineplan::${name} ALIAS fineplan_${name})
+  target_include_directories(fineplan_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fineplan_${name} PUBLIC ${ARG_DEPS})
+  target_compile_options(fineplan_${name} PRIVATE -Wall -Wextra -Wpedantic)
+endfunction()
+
+add_subdirectory(kernel)
+add_subdirectory(cspace)
+add_subdirectory(apps)
+if(FINEPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FINEPLAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,15 @@
+# The `fineplan` command line (policy from FINEPLAN_ARITHMETIC) and
+# `fineplan-float`, the same code with the floating-point policy.
+find_package(CLI11 REQUIRED)
+function(fineplan_app name policy)
+  add_executable(${name} main.cpp)
+  target_link_libraries(${name} PRIVATE fineplan::cspace CLI11::CLI11)
+  target_compile_definitions(${name} PRIVATE FINEPLAN_POLICY=${policy})
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
+endfunction()
+if(FINEPLAN_ARITHMETIC STREQUAL "float")
+  fineplan_app(fineplan FloatPolicy)
+else()
+  fineplan_app(fineplan ExactPolicy)
+endif()
+fineplan_app(fineplan-float FloatPolicy)

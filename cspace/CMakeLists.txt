@@ -1,0 +1,3 @@
+# fineplan::cspace — basic contacts, C-surfaces, classification, slices.
+file(GLOB CSPACE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+fineplan_library(cspace SOURCES ${CSPACE_SOURCES} DEPS fineplan::kernel nlohmann_json::nlohmann_json)

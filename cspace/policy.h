@@ -1,0 +1,37 @@
+// The arithmetic policy, chosen at compile time (DESIGN §2, §9).
+//
+// ExactPolicy: GMP rationals, every sign exact (filtered first where it pays).
+// FloatPolicy: the same algorithms in `double` with an absolute epsilon; it
+// exists to be benchmarked against and to show where floating point goes wrong.
+#pragma once
+
+#include <cmath>
+
+#include "kernel/rational.h"
+
+namespace fineplan {
+
+struct ExactPolicy {
+  using FT = Rational;
+  static constexpr const char* name = "exact";
+  static constexpr bool exact = true;
+  static int sign(const Rational& v) { return sgn(v); }
+  static Rational from_rational(const Rational& q) { return q; }
+  static Rational to_rational(const Rational& v) { return v; }
+  static double to_double(const Rational& v) { return v.get_d(); }
+};
+
+struct FloatPolicy {
+  using FT = double;
+  static constexpr const char* name = "float";
+  static constexpr bool exact = false;
+  // Values within eps of zero count as zero: an absolute tolerance on
+  // quantities of the task's scale (millimetres, and their products).
+  static constexpr double eps = 1e-9;
+  static int sign(double v) { return v > eps ? 1 : (v < -eps ? -1 : 0); }
+  static double from_rational(const Rational& q) { return q.get_d(); }
+  static Rational to_rational(double v) { return Rational(v); }
+  static double to_double(double v) { return v; }
+};
+
+}  // namespace fineplan

@@ -1,0 +1,35 @@
+// Exact numbers of fineplan: GMP integers and rationals, read from their text.
+//
+// DESIGN §2: every number of a task is an exact rational read from its decimal
+// or fraction text (`143.3` is exactly 1433/10, `-7/3` is minus seven thirds);
+// nothing passes through `double` in the exact build.
+#pragma once
+
+#include <gmpxx.h>
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace fineplan {
+
+using Integer = mpz_class;
+using Rational = mpq_class;
+
+// Parses `-12`, `12.5`, `+.5`, `1/3`, `-7/3`, `1.5e-3`, `2E4` exactly.
+// Returns nullopt (never throws) when the text is not such a number; a zero
+// denominator is not a number.
+std::optional<Rational> parse_rational(std::string_view text);
+
+// `"P/Q"` or `"P"` in lowest terms (INTERFACE §3).
+std::string to_string(const Rational& q);
+
+// A decimal string of `q` with at least `digits` correct significant digits:
+// exact (trailing zeros trimmed) when the expansion terminates within them,
+// otherwise truncated toward zero after `digits` + 2 significant digits.
+std::string to_decimal(const Rational& q, int digits = 32);
+
+// Sign of a rational: -1, 0, +1.
+inline int sign(const Rational& q) { return sgn(q); }
+
+}  // namespace fineplan
