@@ -70,12 +70,13 @@ void write_file(const std::string& path, const std::string& content) {
 int run(int argc, char** argv) {
   CLI::App app{"fineplan: exact fine-motion planning under uncertainty (Suarez 1993)", "fineplan"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("fineplan 0.1.0 (") + Policy::name +
-                                        " arithmetic)");
+  app.set_version_flag("--version",
+                       std::string("fineplan 0.1.0 (") + Policy::name + " arithmetic)");
 
   std::string task_path, xs, ys, phis, json_path, svg_path;
   std::vector<std::string> at;
-  auto* classify_cmd = app.add_subcommand("classify", "free / contact / obstacle at one configuration");
+  auto* classify_cmd =
+      app.add_subcommand("classify", "free / contact / obstacle at one configuration");
   classify_cmd->add_option("TASK", task_path, "task file, or 'default'")->required();
   classify_cmd->add_option("X", xs, "x (mm), exact: 12.5, -7/3")->required();
   classify_cmd->add_option("Y", ys, "y (mm)")->required();

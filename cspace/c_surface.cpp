@@ -3,10 +3,16 @@
 namespace fineplan {
 namespace {
 
-Rational dot(const Point2& u, const Point2& v) { return u.x * v.x + u.y * v.y; }
-Point2 sub(const Point2& u, const Point2& v) { return {u.x - v.x, u.y - v.y}; }
+Rational dot(const Point2& u, const Point2& v) {
+  return u.x * v.x + u.y * v.y;
+}
+Point2 sub(const Point2& u, const Point2& v) {
+  return {u.x - v.x, u.y - v.y};
+}
 // J v: v rotated by +90 degrees, so that R(phi) v = cos v + sin J v.
-Point2 perp(const Point2& v) { return {-v.y, v.x}; }
+Point2 perp(const Point2& v) {
+  return {-v.y, v.x};
+}
 
 // n . (p + R b - a): the shared shape of both type-1 functions.
 TrigAffine<Rational> moved_vertex_against(const Point2& n, const Point2& b, const Point2& a) {
@@ -39,7 +45,9 @@ TrigAffine<To> convert(const TrigAffine<Rational>& f, To (*conv)(const Rational&
   return g;
 }
 
-double to_double(const Rational& q) { return q.get_d(); }
+double to_double(const Rational& q) {
+  return q.get_d();
+}
 
 }  // namespace
 

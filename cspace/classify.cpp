@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "kernel/algebraic.h"
+
 namespace fineplan {
 
 const char* to_string(ConfigClass c) {
@@ -73,8 +75,14 @@ namespace {
 class ExactOracle {
  public:
   ExactOracle(const Rational& x, const Rational& y, const Orientation& phi)
-      : x_(x), y_(y), c_(phi.cos()), s_(phi.sin()),
-        xi_(to_interval(x)), yi_(to_interval(y)), ci_(to_interval(c_)), si_(to_interval(s_)) {}
+      : x_(x),
+        y_(y),
+        c_(phi.cos()),
+        s_(phi.sin()),
+        xi_(to_interval(x)),
+        yi_(to_interval(y)),
+        ci_(to_interval(c_)),
+        si_(to_interval(s_)) {}
 
   // sign(f - k) for a constant k (k = 0 for the C-surface itself).
   int sign(const CForm& f, const Rational* k = nullptr) {
@@ -120,12 +128,83 @@ class FloatOracle {
     Line<double> l = at_orientation(f.approx, c_, s_);
     return {l.a, l.b, phi_derivative(f.approx, c_, s_).at(x_, y_)};
   }
-  int rank(const std::vector<std::array<double, 3>>& rows) const {
-    return float_rank(rows, 1e-9);
-  }
+  int rank(const std::vector<std::array<double, 3>>& rows) const { return float_rank(rows, 1e-9); }
 
  private:
   double x_, y_, c_, s_;
+};
+
+// Signs at an algebraic orientation: with t = tan(phi/2) and rational (x, y),
+// (1 + t^2) f = A (1 + t^2) + B (1 - t^2) + 2 C t, where A, B, C are the
+// constant, cos and sin parts of f at p; its sign is that of a quadratic in t
+// at the root, decided exactly (kernel/algebraic.h). The gradient rows are
+// (1 + t^2) times (df/dx, df/dy, df/dphi), each a quadratic in t, and the rank
+// is the size of the largest minor that does not vanish at the root.
+class RootOracle {
+ public:
+  using Poly = std::vector<Rational>;
+  RootOracle(const Rational& x, const Rational& y, const AlgebraicReal& t) : x_(x), y_(y), t_(t) {}
+
+  int sign(const CForm& f, const Rational* k = nullptr) const {
+    auto [A, B, C] = parts(f.exact);
+    Rational kk = k ? *k : Rational(0);
+    return t_.sign_at(Poly{A + B - kk, 2 * C, A - B - kk});
+  }
+
+  std::array<Poly, 3> gradient(const CForm& f) const {
+    const auto& e = f.exact;
+    auto [A, B, C] = parts(e);
+    return {Poly{e.ax[0] + e.ax[1], 2 * e.ax[2], e.ax[0] - e.ax[1]},
+            Poly{e.ay[0] + e.ay[1], 2 * e.ay[2], e.ay[0] - e.ay[1]}, Poly{C, -2 * B, -C}};
+  }
+
+  int rank(const std::vector<std::array<Poly, 3>>& rows) const {
+    const int n = static_cast<int>(rows.size());
+    auto nonzero = [&](const Poly& p) { return t_.sign_at(p) != 0; };
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        for (int k = j + 1; k < n; ++k) {
+          const auto &a = rows[i], &b = rows[j], &c = rows[k];
+          Poly det = sub(add(mul(a[0], sub(mul(b[1], c[2]), mul(b[2], c[1]))),
+                             mul(a[2], sub(mul(b[0], c[1]), mul(b[1], c[0])))),
+                         mul(a[1], sub(mul(b[0], c[2]), mul(b[2], c[0]))));
+          if (nonzero(det)) return 3;
+        }
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        for (int c1 = 0; c1 < 3; ++c1)
+          for (int c2 = c1 + 1; c2 < 3; ++c2)
+            if (nonzero(sub(mul(rows[i][c1], rows[j][c2]), mul(rows[i][c2], rows[j][c1]))))
+              return 2;
+    for (const auto& r : rows)
+      for (const Poly& p : r)
+        if (nonzero(p)) return 1;
+    return 0;
+  }
+
+ private:
+  std::array<Rational, 3> parts(const TrigAffine<Rational>& f) const {
+    return {f.ax[0] * x_ + f.ay[0] * y_ + f.b[0], f.ax[1] * x_ + f.ay[1] * y_ + f.b[1],
+            f.ax[2] * x_ + f.ay[2] * y_ + f.b[2]};
+  }
+  static Poly mul(const Poly& a, const Poly& b) {
+    Poly r(a.size() + b.size() - 1);
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
+    return r;
+  }
+  static Poly add(Poly a, const Poly& b) {
+    if (a.size() < b.size()) a.resize(b.size());
+    for (std::size_t i = 0; i < b.size(); ++i) a[i] += b[i];
+    return a;
+  }
+  static Poly sub(Poly a, const Poly& b) {
+    if (a.size() < b.size()) a.resize(b.size());
+    for (std::size_t i = 0; i < b.size(); ++i) a[i] -= b[i];
+    return a;
+  }
+  Rational x_, y_;
+  const AlgebraicReal& t_;
 };
 
 }  // namespace
@@ -187,6 +266,12 @@ template <>
 Classification classify<FloatPolicy>(const ContactModel& model, const Rational& x,
                                      const Rational& y, const Orientation& phi) {
   FloatOracle oracle(x, y, phi);
+  return classify_with(model, oracle);
+}
+
+Classification classify_at_root(const ContactModel& model, const Rational& x, const Rational& y,
+                                const AlgebraicReal& t) {
+  RootOracle oracle(x, y, t);
   return classify_with(model, oracle);
 }
 

@@ -22,9 +22,9 @@ struct BasicContact {
   int object;  // static object
   int fixed;   // edge (type 1) or vertex (type 2) of that object
   std::string name;
-  CForm surface;    // F: zero on the C-surface, > 0 outside (DESIGN §3)
-  CForm along;      // where the contact point lies along its edge
-  Rational length2; // the closed edge is along in [0, length2]
+  CForm surface;     // F: zero on the C-surface, > 0 outside (DESIGN §3)
+  CForm along;       // where the contact point lies along its edge
+  Rational length2;  // the closed edge is along in [0, length2]
 };
 
 // Two convex pieces, one of a static object and one of the moving part, and

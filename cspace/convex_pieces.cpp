@@ -51,7 +51,8 @@ std::vector<std::vector<int>> convex_pieces(const Polygon& polygon) {
     std::vector<int> ids;
     for (auto v = part.vertices_begin(); v != part.vertices_end(); ++v) {
       auto it = index_of.find({v->x(), v->y()});
-      if (it == index_of.end()) throw std::logic_error("convex_pieces: partition made a new vertex");
+      if (it == index_of.end())
+        throw std::logic_error("convex_pieces: partition made a new vertex");
       ids.push_back(it->second);
     }
     // Put back the straight vertices along piece edges that are polygon

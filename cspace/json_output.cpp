@@ -8,7 +8,9 @@ nlohmann::json orientation_json(const Orientation& phi) {
   return {{"t", phi.t_string()}, {"deg", phi.degrees_decimal()}};
 }
 
-nlohmann::json coordinate_json(const Rational& v) { return to_string(v); }
+nlohmann::json coordinate_json(const Rational& v) {
+  return to_string(v);
+}
 
 nlohmann::json coordinate_json(double v) {
   char buf[40];
@@ -17,8 +19,12 @@ nlohmann::json coordinate_json(double v) {
 }
 
 namespace {
-std::string decimal(const Rational& v) { return to_decimal(v); }
-std::string decimal(double v) { return coordinate_json(v).get<std::string>(); }
+std::string decimal(const Rational& v) {
+  return to_decimal(v);
+}
+std::string decimal(double v) {
+  return coordinate_json(v).get<std::string>();
+}
 
 template <class FT>
 nlohmann::json pair_json(const Pt<FT>& p) {

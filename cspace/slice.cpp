@@ -183,8 +183,7 @@ class SliceBuilder {
         hp.lines.push_back(FLine<P>::make({nu.x, nu.y, FT(h - dot<P>(nu, a1))}));
         if ((Pv[e] + 1) % na == Pv[(e + 1) % Pv.size()])
           for (std::size_t q = 0; q < Qv.size(); ++q)
-            if (cmp<P>(values[q], h) == 0)
-              applicable.insert(id_of.at({1, Qv[q], o, Pv[e]}));
+            if (cmp<P>(values[q], h) == 0) applicable.insert(id_of.at({1, Qv[q], o, Pv[e]}));
       }
       for (std::size_t e = 0; e < Qv.size(); ++e) {
         const Point &b1 = rb_[Qv[e]], &b2 = rb_[Qv[(e + 1) % Qv.size()]];
@@ -197,8 +196,7 @@ class SliceBuilder {
         hp.lines.push_back(FLine<P>::make({FT(-mu.x), FT(-mu.y), FT(h - dot<P>(mu, b1))}));
         if ((Qv[e] + 1) % nb == Qv[(e + 1) % Qv.size()])
           for (std::size_t a = 0; a < Pv.size(); ++a)
-            if (cmp<P>(values[a], h) == 0)
-              applicable.insert(id_of.at({2, Qv[e], o, Pv[a]}));
+            if (cmp<P>(values[a], h) == 0) applicable.insert(id_of.at({2, Qv[e], o, Pv[a]}));
       }
       pairs_.push_back(std::move(hp));
     }

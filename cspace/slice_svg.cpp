@@ -62,10 +62,9 @@ std::string slice_svg(const ContactModel& model, const Slice<P>& slice, const Sv
   if (options.moving_at) {
     at = *options.moving_at;
   } else if (!slice.vertices.empty()) {
-    auto best = std::max_element(slice.vertices.begin(), slice.vertices.end(),
-                                 [](const auto& a, const auto& b) {
-                                   return a.contacts.size() < b.contacts.size();
-                                 });
+    auto best = std::max_element(
+        slice.vertices.begin(), slice.vertices.end(),
+        [](const auto& a, const auto& b) { return a.contacts.size() < b.contacts.size(); });
     at = {d(best->at.x), d(best->at.y)};
   }
   std::vector<std::pair<double, double>> moving;
@@ -112,9 +111,10 @@ std::string slice_svg(const ContactModel& model, const Slice<P>& slice, const Sv
       << "\" font-family=\"sans-serif\">\n";
   out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   out << "<text x=\"10\" y=\"18\" font-size=\"14\">"
-      << escape(options.title.empty() ? "fineplan slice" : options.title) << " — phi = "
-      << escape(slice.orientation.degrees_decimal(8)) << " deg (t = "
-      << escape(slice.orientation.t_string().substr(0, 40)) << "), " << P::name << " arithmetic"
+      << escape(options.title.empty() ? "fineplan slice" : options.title)
+      << " — phi = " << escape(slice.orientation.degrees_decimal(8))
+      << " deg (t = " << escape(slice.orientation.t_string().substr(0, 40)) << "), " << P::name
+      << " arithmetic"
       << "</text>\n";
   auto polygon = [&](const std::vector<std::pair<double, double>>& pts, const std::string& style) {
     out << "<polygon points=\"";
@@ -157,8 +157,8 @@ std::string slice_svg(const ContactModel& model, const Slice<P>& slice, const Sv
   // Legend.
   double y = plot_height + 10;
   out << "<text x=\"10\" y=\"" << fmt(y) << "\" font-size=\"12\" font-weight=\"bold\">"
-      << "C-obstacle boundary edges by contact set (moving part drawn at ("
-      << fmt(at.first) << ", " << fmt(at.second) << "))</text>\n";
+      << "C-obstacle boundary edges by contact set (moving part drawn at (" << fmt(at.first) << ", "
+      << fmt(at.second) << "))</text>\n";
   std::vector<std::pair<std::size_t, std::string>> rows;
   for (const auto& [name, k] : set_colour) rows.push_back({k, name});
   std::sort(rows.begin(), rows.end());
@@ -175,9 +175,8 @@ std::string slice_svg(const ContactModel& model, const Slice<P>& slice, const Sv
   for (std::size_t i = 0; i < slice.vertices.size(); ++i) {
     y += row;
     const auto& v = slice.vertices[i];
-    out << "<text x=\"10\" y=\"" << fmt(y) << "\" font-size=\"11\">V" << i << " ("
-        << fmt(d(v.at.x)) << ", " << fmt(d(v.at.y)) << "): {" << escape(set_name(model, v.contacts))
-        << "}</text>\n";
+    out << "<text x=\"10\" y=\"" << fmt(y) << "\" font-size=\"11\">V" << i << " (" << fmt(d(v.at.x))
+        << ", " << fmt(d(v.at.y)) << "): {" << escape(set_name(model, v.contacts)) << "}</text>\n";
   }
   out << "</svg>\n";
   return out.str();

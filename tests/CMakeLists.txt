@@ -13,3 +13,8 @@ foreach(src ${TEST_SOURCES})
     FINEPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()
+
+# The command-line test runs the binaries.
+if(TARGET cli_test)
+  add_dependencies(cli_test fineplan fineplan-float)
+endif()
