@@ -1,0 +1,652 @@
+// Reading and validating task files (INTERFACE §1) with yaml-cpp.
+//
+// Every number is read from its scalar text with parse_rational or
+// parse_orientation, never through double. Every refusal is a TaskError that
+// names the file, the 1-based line and column, the key path (e.g.
+// `static[0].vertices`, `uncertainty.moving_shape`) and what to change.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string_view>
+
+#include "kernel/polygon.h"
+#include "kernel/task.h"
+
+namespace fineplan {
+
+namespace {
+
+std::string compose_message(const std::string& file, SourceLocation where, const std::string& key,
+                            const std::string& problem, const std::string& fix) {
+  std::string message = file;
+  if (where.line > 0) {
+    message += ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
+  }
+  message += ": ";
+  if (!key.empty()) message += key + ": ";
+  message += problem;
+  if (!fix.empty()) message += "; " + fix;
+  return message;
+}
+
+}  // namespace
+
+TaskError::TaskError(std::string file, SourceLocation where, std::string key, std::string problem,
+                     std::string fix)
+    : std::runtime_error(compose_message(file, where, key, problem, fix)),
+      file_(std::move(file)),
+      where_(where),
+      key_(std::move(key)),
+      problem_(std::move(problem)),
+      fix_(std::move(fix)) {}
+
+namespace {
+
+constexpr const char* kNumberFix =
+    "write an integer (12), a decimal (12.5, 1.5e-3) or a fraction (-7/3)";
+constexpr const char* kOrientationFix =
+    "write degrees (-45, 12.5) or the exact t = tan(phi/2) as t=P/Q or t=inf";
+
+std::string child(const std::string& parent, const std::string& name) {
+  return parent.empty() ? name : parent + "." + name;
+}
+
+std::string index(const std::string& parent, std::size_t i) {
+  return parent + "[" + std::to_string(i) + "]";
+}
+
+std::string in_quotes(const std::string& text) {
+  return "'" + text + "'";
+}
+
+// A short description of what a node is, for "expected X, found Y".
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+      return "nothing (null)";
+    case YAML::NodeType::Scalar:
+      return in_quotes(node.Scalar());
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Undefined:
+      break;
+  }
+  return "nothing";
+}
+
+bool valid_name(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
+  });
+}
+
+// A human-readable length for messages: exact when |ab| is rational.
+std::string describe_length(const Rational& squared) {
+  Integer num = squared.get_num(), den = squared.get_den();
+  if (mpz_perfect_square_p(num.get_mpz_t()) && mpz_perfect_square_p(den.get_mpz_t())) {
+    Integer rn, rd;
+    mpz_sqrt(rn.get_mpz_t(), num.get_mpz_t());
+    mpz_sqrt(rd.get_mpz_t(), den.get_mpz_t());
+    Rational length(rn, rd);
+    length.canonicalize();
+    return "is " + to_decimal(length, 12) + " mm long";
+  }
+  return "has squared length " + to_decimal(squared, 12) + " mm^2";
+}
+
+struct Field {
+  std::string name;
+  YAML::Node key;
+  YAML::Node value;
+};
+
+// The entries of one map, in file order, each name checked against a list.
+struct MapView {
+  YAML::Node node;
+  std::vector<Field> fields;
+  const Field* find(std::string_view name) const {
+    for (const Field& f : fields) {
+      if (f.name == name) return &f;
+    }
+    return nullptr;
+  }
+};
+
+// A tolerance together with where it was written, for messages.
+struct Sourced {
+  Rational value;
+  std::string key;
+  SourceLocation where;
+};
+
+class Parser {
+ public:
+  explicit Parser(std::string file) : file_(std::move(file)) {}
+
+  Task run(const std::string& text);
+
+ private:
+  [[noreturn]] void fail(SourceLocation where, const std::string& key, const std::string& problem,
+                         const std::string& fix) const {
+    throw TaskError(file_, where, key, problem, fix);
+  }
+
+  SourceLocation at(const YAML::Node& node, SourceLocation fallback = {1, 1}) const {
+    if (!node.IsDefined()) return fallback;
+    const YAML::Mark mark = node.Mark();
+    if (mark.line < 0 || mark.column < 0) return fallback;
+    return {mark.line + 1, mark.column + 1};
+  }
+
+  MapView map(const YAML::Node& node, const std::string& key,
+              std::initializer_list<const char*> allowed, const std::string& where_text) const;
+  void require(const MapView& view, const std::string& key, const char* name,
+               const std::string& fix) const;
+  std::vector<YAML::Node> list(const YAML::Node& node, const std::string& key,
+                               std::size_t expected_size, const std::string& what) const;
+  Rational number(const YAML::Node& node, const std::string& key) const;
+  Rational tolerance(const YAML::Node& node, const std::string& key) const;
+  Orientation orientation(const YAML::Node& node, const std::string& key) const;
+  std::string name(const YAML::Node& node, const std::string& key) const;
+  Polygon polygon(const YAML::Node& node, const std::string& key, const std::string& owner) const;
+  Configuration configuration(const YAML::Node& node, const std::string& key) const;
+  void check_edges(const Polygon& polygon, const Sourced& eps, const std::string& owner) const;
+
+  void parse_uncertainty(const YAML::Node& node, Task& task);
+  void parse_moving(const YAML::Node& node, Task& task);
+  void parse_statics(const YAML::Node& node, Task& task);
+  void parse_goal(const YAML::Node& node, Task& task) const;
+  void check_contact(const YAML::Node& node, const std::string& key, const Task& task) const;
+
+  std::string file_;
+  // Where the global uncertainty entries were written (key path, location).
+  Sourced moving_shape_, static_shape_, static_placement_;
+  std::optional<Sourced> static_measurement_;
+};
+
+MapView Parser::map(const YAML::Node& node, const std::string& key,
+                    std::initializer_list<const char*> allowed,
+                    const std::string& where_text) const {
+  const std::string shown = key.empty() ? "(top level)" : key;
+  if (!node.IsMap()) {
+    fail(at(node), shown, "expected a map of keys, found " + describe(node),
+         "write the entries as `key: value` lines or as {key: value, ...}");
+  }
+  MapView view{node, {}};
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const YAML::Node k = it->first;  // a copy: `it->` yields a temporary
+    if (!k.IsScalar()) {
+      fail(at(k, at(node)), shown, "a key must be a plain name, found " + describe(k),
+           "use one of the keys allowed " + where_text);
+    }
+    const std::string name = k.Scalar();
+    const std::string path = child(key, name);
+    if (view.find(name)) {
+      fail(at(k, at(node)), path, "the key appears twice in the same map",
+           "keep one `" + name + ":` entry");
+    }
+    bool known = false;
+    for (const char* a : allowed) known = known || name == a;
+    if (!known) {
+      std::string names;
+      for (const char* a : allowed) names += std::string(names.empty() ? "" : ", ") + a;
+      fail(at(k, at(node)), path, "unknown key " + in_quotes(name) + " " + where_text,
+           "remove it or correct its spelling; allowed keys are: " + names);
+    }
+    view.fields.push_back({name, k, it->second});
+  }
+  return view;
+}
+
+void Parser::require(const MapView& view, const std::string& key, const char* name,
+                     const std::string& fix) const {
+  if (view.find(name)) return;
+  fail(at(view.node), child(key, name), "missing required key " + in_quotes(name), fix);
+}
+
+std::vector<YAML::Node> Parser::list(const YAML::Node& node, const std::string& key,
+                                     std::size_t expected_size, const std::string& what) const {
+  if (!node.IsSequence() || (expected_size != 0 && node.size() != expected_size)) {
+    std::string found = describe(node);
+    if (node.IsSequence()) found = "a list of " + std::to_string(node.size());
+    fail(at(node), key, "expected " + what + ", found " + found, "write it as " + what);
+  }
+  std::vector<YAML::Node> items;
+  for (auto it = node.begin(); it != node.end(); ++it) items.push_back(*it);
+  return items;
+}
+
+Rational Parser::number(const YAML::Node& node, const std::string& key) const {
+  if (!node.IsScalar())
+    fail(at(node), key, "expected a number, found " + describe(node), kNumberFix);
+  auto value = parse_rational(node.Scalar());
+  if (!value) fail(at(node), key, in_quotes(node.Scalar()) + " is not a number", kNumberFix);
+  return *value;
+}
+
+Rational Parser::tolerance(const YAML::Node& node, const std::string& key) const {
+  Rational value = number(node, key);
+  if (value < 0) {
+    fail(at(node), key, "the tolerance " + node.Scalar() + " is negative",
+         "give a tolerance >= 0 (0 means exact)");
+  }
+  return value;
+}
+
+Orientation Parser::orientation(const YAML::Node& node, const std::string& key) const {
+  if (!node.IsScalar()) {
+    fail(at(node), key, "expected an orientation, found " + describe(node), kOrientationFix);
+  }
+  auto value = parse_orientation(node.Scalar());
+  if (!value)
+    fail(at(node), key, in_quotes(node.Scalar()) + " is not an orientation", kOrientationFix);
+  return *value;
+}
+
+std::string Parser::name(const YAML::Node& node, const std::string& key) const {
+  if (!node.IsScalar() || !valid_name(node.Scalar())) {
+    fail(at(node), key,
+         (node.IsScalar() ? in_quotes(node.Scalar()) : describe(node)) + " is not a valid name",
+         "use letters, digits, '_' and '-' only (at least one character)");
+  }
+  return node.Scalar();
+}
+
+Polygon Parser::polygon(const YAML::Node& node, const std::string& key,
+                        const std::string& owner) const {
+  const std::vector<YAML::Node> items = list(node, key, 0, "a list of vertices [[x, y], ...]");
+  Polygon polygon;
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const std::string vkey = index(key, k);
+    const std::vector<YAML::Node> xy = list(items[k], vkey, 2, "a pair [x, y]");
+    polygon.push_back({number(xy[0], index(vkey, 0)), number(xy[1], index(vkey, 1))});
+  }
+  const std::size_t n = polygon.size();
+  if (n < 3) {
+    fail(at(node), key, owner + " has " + std::to_string(n) + " vertices",
+         "give at least 3 vertices, counter-clockwise");
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t next = (k + 1) % n;
+    if (!(polygon[k] == polygon[next])) continue;
+    if (next == 0) {
+      fail(at(items[k]), index(key, k),
+           "the last vertex repeats the first (a zero-length edge " + std::to_string(k) + ")",
+           "remove the last vertex: the polygon closes by itself");
+    }
+    fail(at(items[next]), index(key, next),
+         "vertex " + std::to_string(next) + " repeats vertex " + std::to_string(k) +
+             " (a zero-length edge " + std::to_string(k) + ")",
+         "remove one of the two");
+  }
+  EdgeConflict conflict;
+  if (!is_simple(polygon, &conflict)) {
+    auto edge = [n](std::size_t e) {
+      return "edge " + std::to_string(e) + " (vertex " + std::to_string(e) + " to " +
+             std::to_string((e + 1) % n) + ")";
+    };
+    fail(at(node), key,
+         owner + " is not simple: " + edge(conflict.first) + " and " + edge(conflict.second) +
+             " intersect",
+         "list the vertices of a polygon whose edges meet only at their shared endpoints");
+  }
+  if (twice_signed_area(polygon) < 0) {
+    fail(at(node), key, owner + " is clockwise", "list its vertices counter-clockwise");
+  }
+  return polygon;
+}
+
+Configuration Parser::configuration(const YAML::Node& node, const std::string& key) const {
+  const std::vector<YAML::Node> items = list(node, key, 3, "a configuration [x, y, phi]");
+  return {number(items[0], index(key, 0)), number(items[1], index(key, 1)),
+          orientation(items[2], index(key, 2))};
+}
+
+// (3.9): the normal bound arcsin(2 eps / l) exists only for 2 eps < l.
+void Parser::check_edges(const Polygon& polygon, const Sourced& eps,
+                         const std::string& owner) const {
+  if (eps.value <= 0) return;
+  const Rational four_eps2 = 4 * eps.value * eps.value;
+  const std::size_t n = polygon.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Rational length2 = squared_distance(polygon[k], polygon[(k + 1) % n]);
+    if (four_eps2 < length2) continue;
+    fail(eps.where, eps.key,
+         "2 * " + to_decimal(eps.value, 12) + " mm is not shorter than edge " + std::to_string(k) +
+             " of " + owner + ", which " + describe_length(length2) +
+             " (the normal bound arcsin(2 eps / l) does not exist)",
+         "make the tolerance smaller than half the shortest edge it applies to");
+  }
+}
+
+void Parser::parse_uncertainty(const YAML::Node& node, Task& task) {
+  const std::string key = "uncertainty";
+  if (node.IsNull()) return;  // `uncertainty:` with no entries: all defaults
+  const MapView view =
+      map(node, key,
+          {"moving_shape", "moving_feeder", "grasp_slip", "grasp_slip_angle", "robot_position",
+           "robot_orientation", "static_shape", "static_placement", "static_measurement", "force",
+           "force_threshold", "velocity"},
+          "in the uncertainty block");
+  Uncertainty& u = task.uncertainty;
+  for (const Field& f : view.fields) {
+    const std::string path = child(key, f.name);
+    auto scalar = [&](Rational& out) {
+      out = tolerance(f.value, path);
+      return Sourced{out, path, at(f.value)};
+    };
+    auto triple = [&](auto& out, const std::string& what) {
+      const std::vector<YAML::Node> items = list(f.value, path, out.size(), what);
+      for (std::size_t i = 0; i < out.size(); ++i) out[i] = tolerance(items[i], index(path, i));
+    };
+    if (f.name == "moving_shape") {
+      moving_shape_ = scalar(u.moving_shape);
+    } else if (f.name == "moving_feeder") {
+      scalar(u.moving_feeder);
+    } else if (f.name == "grasp_slip") {
+      scalar(u.grasp_slip);
+    } else if (f.name == "grasp_slip_angle") {
+      scalar(u.grasp_slip_angle);
+    } else if (f.name == "robot_position") {
+      scalar(u.robot_position);
+    } else if (f.name == "robot_orientation") {
+      scalar(u.robot_orientation);
+    } else if (f.name == "static_shape") {
+      static_shape_ = scalar(u.static_shape);
+    } else if (f.name == "static_placement") {
+      static_placement_ = scalar(u.static_placement);
+    } else if (f.name == "static_measurement") {
+      if (f.value.IsNull()) {
+        u.static_measurement.reset();
+      } else {
+        Rational m;
+        static_measurement_ = scalar(m);
+        u.static_measurement = m;
+      }
+    } else if (f.name == "force") {
+      triple(u.force, "a list [eps_fx, eps_fy, eps_tau] of 3 numbers");
+    } else if (f.name == "force_threshold") {
+      triple(u.force_threshold, "a list [H_f, H_tau] of 2 numbers");
+    } else if (f.name == "velocity") {
+      triple(u.velocity, "a list [p_x, p_y, p_q] of 3 numbers");
+    }
+  }
+}
+
+void Parser::parse_moving(const YAML::Node& node, Task& task) {
+  const std::string key = "moving";
+  const MapView view = map(node, key, {"name", "vertices"}, "in the moving part");
+  require(view, key, "name", "give the moving part a name: `name: block`");
+  require(view, key, "vertices", "list the moving part's vertices counter-clockwise");
+  task.moving.where = at(node);
+  task.moving.name = name(view.find("name")->value, "moving.name");
+  task.moving.vertices = polygon(view.find("vertices")->value, "moving.vertices",
+                                 "the moving part " + in_quotes(task.moving.name));
+  check_edges(task.moving.vertices, moving_shape_,
+              "the moving part " + in_quotes(task.moving.name));
+}
+
+void Parser::parse_statics(const YAML::Node& node, Task& task) {
+  const std::string key = "static";
+  const std::vector<YAML::Node> items = list(node, key, 0, "a list of static objects");
+  if (items.empty()) {
+    fail(at(node), key, "the list of static objects is empty",
+         "list at least one static object with a name and vertices");
+  }
+  std::vector<std::string> name_keys;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const std::string okey = index(key, i);
+    const MapView view =
+        map(items[i], okey, {"name", "vertices", "uncertainty"}, "in a static object");
+    require(view, okey, "name", "give the object a name: `name: table`");
+    require(view, okey, "vertices", "list the object's vertices counter-clockwise");
+    StaticObject object;
+    object.where = at(items[i]);
+    const YAML::Node& name_node = view.find("name")->value;
+    object.name = name(name_node, child(okey, "name"));
+    if (object.name == task.moving.name) {
+      fail(at(name_node), child(okey, "name"),
+           "the name " + in_quotes(object.name) + " is already the moving part's name",
+           "give every object a different name");
+    }
+    for (std::size_t j = 0; j < task.statics.size(); ++j) {
+      if (task.statics[j].name == object.name) {
+        fail(at(name_node), child(okey, "name"),
+             "the name " + in_quotes(object.name) + " is already used by static[" +
+                 std::to_string(j) + "]",
+             "give every object a different name");
+      }
+    }
+    const std::string owner = "static object " + in_quotes(object.name);
+    object.vertices = polygon(view.find("vertices")->value, child(okey, "vertices"), owner);
+
+    // The static_* entries that apply here: the object's own, else the global.
+    Sourced shape = static_shape_, placement = static_placement_;
+    std::optional<Sourced> measurement = static_measurement_;
+    if (const Field* f = view.find("uncertainty"); f && !f->value.IsNull()) {
+      const std::string ukey = child(okey, "uncertainty");
+      const MapView own =
+          map(f->value, ukey, {"static_shape", "static_placement", "static_measurement"},
+              "in a static object's uncertainty (it may override static_* entries only)");
+      for (const Field& g : own.fields) {
+        const std::string path = child(ukey, g.name);
+        if (g.name == "static_measurement" && g.value.IsNull()) {
+          measurement.reset();
+          continue;
+        }
+        Sourced value{tolerance(g.value, path), path, at(g.value)};
+        if (g.name == "static_shape") shape = value;
+        if (g.name == "static_placement") placement = value;
+        if (g.name == "static_measurement") measurement = value;
+      }
+    }
+    object.uncertainty.shape = shape.value;
+    object.uncertainty.placement = placement.value;
+    if (measurement) object.uncertainty.measurement = measurement->value;
+    check_edges(object.vertices, shape, owner);
+    if (measurement) check_edges(object.vertices, *measurement, owner);
+
+    for (std::size_t j = 0; j < task.statics.size(); ++j) {
+      if (interiors_overlap(task.statics[j].vertices, object.vertices)) {
+        fail(object.where, okey,
+             owner + " overlaps static object " + in_quotes(task.statics[j].name) + " (static[" +
+                 std::to_string(j) + "]): their interiors intersect",
+             "move or reshape one of them so that they at most touch");
+      }
+    }
+    task.statics.push_back(std::move(object));
+  }
+}
+
+void Parser::check_contact(const YAML::Node& node, const std::string& key, const Task& task) const {
+  static const std::regex pattern(
+      "(v|e)(0|[1-9][0-9]{0,8})/([A-Za-z0-9_-]+)\\.(v|e)(0|[1-9][0-9]{0,8})");
+  const std::string fix =
+      "name a basic contact `vI/OBJ.eJ` (vertex I of the moving part on edge J of OBJ) or "
+      "`eI/OBJ.vJ` (edge I of the moving part on vertex J of OBJ)";
+  if (!node.IsScalar())
+    fail(at(node), key, "expected a contact name, found " + describe(node), fix);
+  const std::string text = node.Scalar();
+  std::smatch m;
+  if (!std::regex_match(text, m, pattern) || m[1] == m[4]) {
+    fail(at(node), key, in_quotes(text) + " is not a basic-contact name", fix);
+  }
+  const std::size_t moving_index = std::stoul(m[2]);
+  const std::string object = m[3];
+  const std::size_t static_index = std::stoul(m[5]);
+  const StaticObject* target = nullptr;
+  for (const StaticObject& s : task.statics) {
+    if (s.name == object) target = &s;
+  }
+  if (!target) {
+    fail(at(node), key, "there is no static object " + in_quotes(object),
+         "use the name of one of the static objects");
+  }
+  const bool vertex_first = m[1] == "v";
+  const std::size_t nm = task.moving.vertices.size(), ns = target->vertices.size();
+  if (moving_index >= nm) {
+    fail(at(node), key,
+         std::string("the moving part has no ") + (vertex_first ? "vertex " : "edge ") +
+             std::to_string(moving_index),
+         "use an index from 0 to " + std::to_string(nm - 1));
+  }
+  if (static_index >= ns) {
+    fail(at(node), key,
+         "static object " + in_quotes(object) + " has no " + (vertex_first ? "edge " : "vertex ") +
+             std::to_string(static_index),
+         "use an index from 0 to " + std::to_string(ns - 1));
+  }
+}
+
+void Parser::parse_goal(const YAML::Node& node, Task& task) const {
+  const std::string key = "goal";
+  const MapView view = map(node, key, {"configuration", "contacts"}, "in the goal");
+  const Field* conf = view.find("configuration");
+  const Field* contacts = view.find("contacts");
+  if ((conf == nullptr) == (contacts == nullptr)) {
+    fail(at(node), key,
+         conf ? "the goal gives both a configuration and contacts" : "the goal is empty",
+         "write either {configuration: [x, y, phi]} or {contacts: [vI/OBJ.eJ, ...]}");
+  }
+  Goal goal;
+  goal.where = at(node);
+  if (conf) {
+    goal.configuration = configuration(conf->value, "goal.configuration");
+  } else {
+    const std::string ckey = "goal.contacts";
+    const std::vector<YAML::Node> items =
+        list(contacts->value, ckey, 0, "a list of contact names [vI/OBJ.eJ, ...]");
+    if (items.empty()) {
+      fail(at(contacts->value), ckey, "the list of goal contacts is empty",
+           "name at least one basic contact, e.g. v0/OBJ.e1");
+    }
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const std::string ikey = index(ckey, i);
+      check_contact(items[i], ikey, task);
+      const std::string& text = items[i].Scalar();
+      if (std::find(goal.contacts.begin(), goal.contacts.end(), text) != goal.contacts.end()) {
+        fail(at(items[i]), ikey, "the contact " + text + " is listed twice",
+             "list each contact once");
+      }
+      goal.contacts.push_back(text);
+    }
+  }
+  task.goal = std::move(goal);
+}
+
+Task Parser::run(const std::string& text) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    SourceLocation where{1, 1};
+    if (e.mark.line >= 0) where = {e.mark.line + 1, e.mark.column + 1};
+    fail(where, "yaml", "invalid YAML: " + e.msg, "correct the syntax at this position");
+  }
+  if (documents.size() > 1) {
+    fail(at(documents[1]), "yaml", "the file holds more than one YAML document",
+         "keep a single document (remove the `---` separator)");
+  }
+  if (documents.empty() || documents[0].IsNull()) {
+    fail({1, 1}, "format", "the task file is empty",
+         "start it with `format: 1` and give `static` and `moving`");
+  }
+  const YAML::Node root = documents[0];
+  const MapView view = map(root, "",
+                           {"format", "static", "moving", "orientation_window", "friction", "rho",
+                            "uncertainty", "start", "goal"},
+                           "at the top level");
+  require(view, "", "format", "add `format: 1` as the first line");
+  require(view, "", "static", "add `static:` with the list of fixed objects");
+  require(view, "", "moving", "add `moving:` with the name and vertices of the part");
+
+  Task task;
+  task.file = file_;
+  {
+    const YAML::Node& node = view.find("format")->value;
+    const Rational version = number(node, "format");
+    if (version != 1) {
+      fail(at(node), "format", "format " + node.Scalar() + " is not supported",
+           "write `format: 1` (the only format this fineplan reads)");
+    }
+  }
+  if (const Field* f = view.find("uncertainty")) parse_uncertainty(f->value, task);
+  parse_moving(view.find("moving")->value, task);
+  parse_statics(view.find("static")->value, task);
+  if (const Field* f = view.find("orientation_window")) {
+    const std::string key = "orientation_window";
+    const std::vector<YAML::Node> items = list(f->value, key, 2, "a list [lower, upper]");
+    const Orientation lower = orientation(items[0], index(key, 0));
+    const Orientation upper = orientation(items[1], index(key, 1));
+    if (lower > upper) {
+      fail(at(f->value), key,
+           "the lower bound " + items[0].Scalar() + " lies above the upper bound " +
+               items[1].Scalar() + " (angles are taken modulo 360 into (-180, 180])",
+           "list the lower bound first; a window cannot wrap across 180 degrees");
+    }
+    task.orientation_window = std::array<Orientation, 2>{lower, upper};
+  }
+  if (const Field* f = view.find("friction")) {
+    task.friction = number(f->value, "friction");
+    if (task.friction < 0) {
+      fail(at(f->value), "friction",
+           "the friction coefficient " + f->value.Scalar() + " is negative",
+           "give a Coulomb coefficient mu >= 0");
+    }
+  }
+  if (const Field* f = view.find("rho")) {
+    task.rho = number(f->value, "rho");
+    if (task.rho <= 0) {
+      fail(at(f->value), "rho", "rho " + f->value.Scalar() + " is not positive",
+           "give the metric length rho > 0 in mm");
+    }
+    task.rho_given = true;
+  }
+  if (const Field* f = view.find("start")) {
+    const MapView start = map(f->value, "start", {"configuration"}, "in the start");
+    require(start, "start", "configuration", "write start: {configuration: [x, y, phi]}");
+    task.start = configuration(start.find("configuration")->value, "start.configuration");
+    task.start_where = at(f->value);
+  }
+  if (const Field* f = view.find("goal")) parse_goal(f->value, task);
+  return task;
+}
+
+}  // namespace
+
+Task parse_task(const std::string& text, const std::string& file_name) {
+  return Parser(file_name).run(text);
+}
+
+Task load_task(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw TaskError(path, {}, "", "cannot read the task file: it is a directory",
+                    "give the path of a task file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw TaskError(path, {}, "", std::string("cannot read the task file: ") + std::strerror(errno),
+                    "check the path and the permissions");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    throw TaskError(path, {}, "", "cannot read the task file: read error",
+                    "check the file and the permissions");
+  }
+  return parse_task(text.str(), path);
+}
+
+}  // namespace fineplan
