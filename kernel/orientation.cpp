@@ -10,9 +10,13 @@ Orientation Orientation::from_t(const Rational& t) {
   return Orientation(c.get_num(), c.get_den());
 }
 
-Orientation Orientation::infinity() { return Orientation(Integer(1), Integer(0)); }
+Orientation Orientation::infinity() {
+  return Orientation(Integer(1), Integer(0));
+}
 
-Rational Orientation::t() const { return Rational(u_, w_); }
+Rational Orientation::t() const {
+  return Rational(u_, w_);
+}
 
 Rational Orientation::cos() const {
   Rational c(w_ * w_ - u_ * u_, u_ * u_ + w_ * w_);
@@ -44,8 +48,10 @@ std::strong_ordering operator<=>(const Orientation& a, const Orientation& b) {
 }
 
 std::optional<Orientation> parse_orientation(std::string_view text) {
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front())))
+    text.remove_prefix(1);
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+    text.remove_suffix(1);
   if (text.size() >= 2 && text[0] == 't' && text[1] == '=') {
     std::string_view rest = text.substr(2);
     if (rest == "inf" || rest == "+inf" || rest == "-inf") return Orientation::infinity();

@@ -61,8 +61,10 @@ std::optional<Rational> parse_unsigned(std::string_view s) {
 }  // namespace
 
 std::optional<Rational> parse_rational(std::string_view text) {
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front())))
+    text.remove_prefix(1);
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+    text.remove_suffix(1);
   if (text.empty()) return std::nullopt;
   bool negative = false;
   if (text.front() == '+' || text.front() == '-') {
@@ -75,7 +77,9 @@ std::optional<Rational> parse_rational(std::string_view text) {
   return value;
 }
 
-std::string to_string(const Rational& q) { return q.get_str(10); }
+std::string to_string(const Rational& q) {
+  return q.get_str(10);
+}
 
 std::string to_decimal(const Rational& q, int digits) {
   if (q == 0) return "0";
@@ -97,7 +101,8 @@ std::string to_decimal(const Rational& q, int digits) {
   mpz_tdiv_qr(quotient.get_mpz_t(), remainder.get_mpz_t(), scaled.get_mpz_t(), den.get_mpz_t());
   std::string s = quotient.get_str(10);
   // Insert the decimal point k places from the right.
-  if (static_cast<long>(s.size()) <= k) s.insert(0, static_cast<std::size_t>(k) - s.size() + 1, '0');
+  if (static_cast<long>(s.size()) <= k)
+    s.insert(0, static_cast<std::size_t>(k) - s.size() + 1, '0');
   std::string int_part = s.substr(0, s.size() - static_cast<std::size_t>(k));
   std::string frac_part = s.substr(s.size() - static_cast<std::size_t>(k));
   if (remainder == 0) {

@@ -30,6 +30,8 @@ std::string to_string(const Rational& q);
 std::string to_decimal(const Rational& q, int digits = 32);
 
 // Sign of a rational: -1, 0, +1.
-inline int sign(const Rational& q) { return sgn(q); }
+inline int sign(const Rational& q) {
+  return sgn(q);
+}
 
 }  // namespace fineplan
