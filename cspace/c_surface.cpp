@@ -1,5 +1,8 @@
 #include "cspace/c_surface.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace fineplan {
 namespace {
 
@@ -52,7 +55,17 @@ double to_double(const Rational& q) {
 }  // namespace
 
 CForm CForm::from_exact(const TrigAffine<Rational>& f) {
-  return {f, convert<Interval>(f, &to_interval), convert<double>(f, &to_double)};
+  CForm out{f, convert<Interval>(f, &to_interval), convert<double>(f, &to_double)};
+  auto mag = [](const std::array<Interval, 3>& v) {
+    // Interval sups are upper bounds of |coefficient|; the sum is rounded up.
+    double m = 0;
+    for (const Interval& i : v) m += std::max(std::fabs(i.inf()), std::fabs(i.sup()));
+    return m * (1 + 1e-15);
+  };
+  out.mag_x = mag(out.interval.ax);
+  out.mag_y = mag(out.interval.ay);
+  out.mag_b = mag(out.interval.b);
+  return out;
 }
 
 CForm CForm::negated() const {

@@ -31,12 +31,15 @@ struct Line {
 };
 
 // A C-surface-type function with its exact coefficients and two
-// approximations: a certified interval enclosure (the filter) and doubles
-// (the float policy).
+// approximations: a certified interval enclosure and doubles (the float
+// policy, and the semi-static filter of the exact one).
 struct CForm {
   TrigAffine<Rational> exact;
   TrigAffine<Interval> interval;
   TrigAffine<double> approx;
+  // Upper bounds of sum |ax_i|, sum |ay_i|, sum |b_i| (for the error bound of
+  // the double evaluation; |cos|, |sin| <= 1).
+  double mag_x = 0, mag_y = 0, mag_b = 0;
 
   static CForm from_exact(const TrigAffine<Rational>& f);
   // -f

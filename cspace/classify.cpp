@@ -70,44 +70,88 @@ int float_rank(std::vector<std::array<double, 3>> rows, double eps) {
 
 namespace {
 
-// Signs of C-surface functions at one configuration with rational phi:
-// interval filter first, exact rationals when the filter cannot decide.
+// Signs of C-surface functions at one configuration with rational phi: a
+// semi-static double filter first, exact rationals when it cannot decide.
+//
+// The filter evaluates f in double from doubles of its coefficients, of x, y
+// and of cos, sin. Every input conversion errs by less than 2u relatively
+// (u = 2^-53; mpq_get_d truncates), cos and sin computed from u, w in double
+// by less than 13u absolutely, and each monomial of f passes through at most
+// six further roundings, so |f_double - f| <= 24 u M with
+// M = mag_x |x| + mag_y |y| + mag_b >= the sum of |monomials| (|cos|, |sin|
+// <= 1). A sign is certain when |f_double| > 64 u M (the margin also covers
+// the rounding of M itself); otherwise, or when M is so small or so large that
+// underflow or overflow could matter, the exact value decides.
 class ExactOracle {
  public:
   ExactOracle(const Rational& x, const Rational& y, const Orientation& phi)
-      : x_(x),
-        y_(y),
-        c_(phi.cos()),
-        s_(phi.sin()),
-        xi_(to_interval(x)),
-        yi_(to_interval(y)),
-        ci_(to_interval(c_)),
-        si_(to_interval(s_)) {}
+      : x_(x), y_(y), phi_(phi), xd_(x.get_d()), yd_(y.get_d()) {
+    double u = phi.u().get_d(), w = phi.w().get_d();
+    if (!std::isfinite(u) || !std::isfinite(w) || std::fabs(u) > 1e150 || w > 1e150) {
+      usable_ = false;  // t too large for doubles: every sign exact
+      return;
+    }
+    double n = u * u + w * w;
+    cd_ = (w * w - u * u) / n;
+    sd_ = 2 * u * w / n;
+    ax_ = std::fabs(xd_);
+    ay_ = std::fabs(yd_);
+  }
 
   // sign(f - k) for a constant k (k = 0 for the C-surface itself).
   int sign(const CForm& f, const Rational* k = nullptr) {
-    Interval v = evaluate(f.interval, xi_, yi_, ci_, si_);
-    if (k) v -= to_interval(*k);
-    if (auto s = certain_sign(v)) {
-      ++filter_counters().filter_success;
-      return *s;
+    if (usable_) {
+      const auto& a = f.approx;
+      double v = (a.ax[0] + cd_ * a.ax[1] + sd_ * a.ax[2]) * xd_ +
+                 (a.ay[0] + cd_ * a.ay[1] + sd_ * a.ay[2]) * yd_ +
+                 (a.b[0] + cd_ * a.b[1] + sd_ * a.b[2]);
+      double m = f.mag_x * ax_ + f.mag_y * ay_ + f.mag_b;
+      if (k) {
+        double kd = k->get_d();
+        v -= kd;
+        m += std::fabs(kd);
+      }
+      if (m > 1e-200 && m < 1e200) {
+        double bound = 64 * 0x1p-53 * m;
+        if (v > bound) {
+          ++filter_counters().filter_success;
+          return 1;
+        }
+        if (v < -bound) {
+          ++filter_counters().filter_success;
+          return -1;
+        }
+      }
     }
     ++filter_counters().exact_fallback;
+    exact_trig();
     Rational e = evaluate(f.exact, x_, y_, c_, s_);
     if (k) e -= *k;
     return sgn(e);
   }
 
-  std::array<Rational, 3> gradient(const CForm& f) const {
+  std::array<Rational, 3> gradient(const CForm& f) {
+    exact_trig();
     Line<Rational> l = at_orientation(f.exact, c_, s_);
     return {l.a, l.b, phi_derivative(f.exact, c_, s_).at(x_, y_)};
   }
-  int rank(const std::vector<std::array<Rational, 3>>& rows) const { return exact_rank(rows); }
+  int rank(const std::vector<std::array<Rational, 3>>& rows) const {
+    return rows.size() == 1 ? 1 : exact_rank(rows);  // a C-surface gradient is never zero
+  }
 
  private:
-  ProtectRounding protect_;
-  Rational x_, y_, c_, s_;
-  Interval xi_, yi_, ci_, si_;
+  void exact_trig() {
+    if (have_trig_) return;
+    c_ = phi_.cos();
+    s_ = phi_.sin();
+    have_trig_ = true;
+  }
+  const Rational& x_;
+  const Rational& y_;
+  const Orientation& phi_;
+  Rational c_, s_;
+  bool have_trig_ = false, usable_ = true;
+  double xd_, yd_, cd_ = 0, sd_ = 0, ax_ = 0, ay_ = 0;
 };
 
 class FloatOracle {

@@ -16,6 +16,7 @@ struct ExactPolicy {
   static constexpr const char* name = "exact";
   static constexpr bool exact = true;
   static int sign(const Rational& v) { return sgn(v); }
+  static int compare(const Rational& a, const Rational& b) { return cmp(a, b); }
   static Rational from_rational(const Rational& q) { return q; }
   static Rational to_rational(const Rational& v) { return v; }
   static double to_double(const Rational& v) { return v.get_d(); }
@@ -29,6 +30,7 @@ struct FloatPolicy {
   // quantities of the task's scale (millimetres, and their products).
   static constexpr double eps = 1e-9;
   static int sign(double v) { return v > eps ? 1 : (v < -eps ? -1 : 0); }
+  static int compare(double a, double b) { return sign(a - b); }
   static double from_rational(const Rational& q) { return q.get_d(); }
   static Rational to_rational(double v) { return Rational(v); }
   static double to_double(double v) { return v; }

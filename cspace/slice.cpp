@@ -18,7 +18,7 @@ using FTof = typename P::FT;
 // Exact comparisons for rationals, eps comparisons for doubles.
 template <class P>
 int cmp(const FTof<P>& a, const FTof<P>& b) {
-  return P::sign(a - b);
+  return P::compare(a, b);
 }
 
 template <class P>
@@ -160,7 +160,7 @@ class SliceBuilder {
   void build_pairs() {
     const auto& contacts = model_.contacts();
     std::set<int> applicable;
-    std::map<std::tuple<int, int, int, int>, int> id_of;
+    auto& id_of = id_of_;
     for (int id = 0; id < static_cast<int>(contacts.size()); ++id) {
       const BasicContact& c = contacts[id];
       id_of[{static_cast<int>(c.type), c.moving, c.object, c.fixed}] = id;
@@ -239,14 +239,24 @@ class SliceBuilder {
   void build_patches() {
     const int n = static_cast<int>(model_.contacts().size());
     for (int id = 0; id < n; ++id) all_patches_.push_back(patch_of(id));
+    std::map<std::array<Rational, 3>, int> group_of;  // exact policy: canonical lines
     for (int id : candidates_) {
       const Line<FT>& l = surface_line(id);
-      // Group by supporting line: (a, b, c) up to a positive factor.
+      // Group by supporting line: (a, b, c) up to a nonzero factor.
       int found = -1;
-      for (int g = 0; g < static_cast<int>(groups_.size()); ++g) {
-        if (same_line(groups_[g].line, l)) {
-          found = g;
-          break;
+      if constexpr (P::exact) {
+        // Canonical form: divided by a, or by b when a = 0.
+        std::array<Rational, 3> key = sgn(l.a) != 0
+                                          ? std::array<Rational, 3>{1, l.b / l.a, l.c / l.a}
+                                          : std::array<Rational, 3>{0, 1, l.c / l.b};
+        auto [it, inserted] = group_of.emplace(key, static_cast<int>(groups_.size()));
+        if (!inserted) found = it->second;
+      } else {
+        for (int g = 0; g < static_cast<int>(groups_.size()); ++g) {
+          if (same_line(groups_[g].line, l)) {
+            found = g;
+            break;
+          }
         }
       }
       if (found < 0) {
@@ -257,17 +267,15 @@ class SliceBuilder {
     }
   }
 
+  // The float policy's line grouping: proportional within eps.
   bool same_line(const Line<FT>& p, const Line<FT>& q) const {
-    // Proportional with a positive or negative factor: all 2x2 minors vanish.
-    if constexpr (P::exact) {
-      return p.a * q.b == p.b * q.a && p.a * q.c == p.c * q.a && p.b * q.c == p.c * q.b;
-    } else {
-      double np = std::hypot(p.a, p.b), nq = std::hypot(q.a, q.b);
-      auto near = [](double u, double v) { return std::fabs(u - v) <= 1e-9; };
-      double s = (p.a * q.a + p.b * q.b) >= 0 ? 1 : -1;
-      return near(p.a / np, s * q.a / nq) && near(p.b / np, s * q.b / nq) &&
-             near(p.c / np, s * q.c / nq);
-    }
+    double np = std::hypot(P::to_double(p.a), P::to_double(p.b));
+    double nq = std::hypot(P::to_double(q.a), P::to_double(q.b));
+    auto near = [](double u, double v) { return std::fabs(u - v) <= 1e-9; };
+    double s = P::to_double(p.a * q.a + p.b * q.b) >= 0 ? 1 : -1;
+    return near(P::to_double(p.a) / np, s * P::to_double(q.a) / nq) &&
+           near(P::to_double(p.b) / np, s * P::to_double(q.b) / nq) &&
+           near(P::to_double(p.c) / np, s * P::to_double(q.c) / nq);
   }
 
   // The configuration at p (on some patch) is obstacle iff it is inside some
@@ -285,20 +293,28 @@ class SliceBuilder {
     return false;
   }
 
-  // Basic contacts occurring at p: the C-surface line through p and p on the
-  // closed patch (the contact point on its closed edge).
+  // Does basic contact `id` occur at p: the C-surface line through p and p
+  // on the closed patch (the contact point on its closed edge)?
+  bool occurs(int id, const Point& p) {
+    if (P::sign(surface_line(id).at(p.x, p.y)) != 0) return false;
+    FT k = along_line(id).at(p.x, p.y);
+    return P::sign(k) >= 0 && cmp<P>(k, P::from_rational(model_.contacts()[id].length2)) <= 0;
+  }
+
+  // Basic contacts occurring at a non-obstacle p. A contact whose point lies
+  // inside its edge there is a candidate (docs/decisions/0004); one whose
+  // point is an end of its edge makes p a vertex-on-vertex point, and then it
+  // is one of the four contacts of that vertex pair.
   std::vector<int> contacts_at(const Point& p) {
     double x = P::to_double(p.x), y = P::to_double(p.y);
     std::vector<int> ids;
-    for (const Patch& patch : all_patches_) {
-      if (!patch.box.contains(x, y)) continue;
-      const int id = patch.contact;
-      if (P::sign(surface_line(id).at(p.x, p.y)) != 0) continue;
-      FT k = along_line(id).at(p.x, p.y);
-      if (P::sign(k) < 0 || cmp<P>(k, P::from_rational(model_.contacts()[id].length2)) > 0)
-        continue;
-      ids.push_back(id);
-    }
+    for (int id : candidates_)
+      if (all_patches_[id].box.contains(x, y) && occurs(id, p)) ids.push_back(id);
+    if (auto it = touch_contacts_.find(p); it != touch_contacts_.end())
+      for (int id : it->second)
+        if (occurs(id, p)) ids.push_back(id);
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
     model_.sort_by_name(ids);
     return ids;
   }
@@ -348,9 +364,20 @@ class SliceBuilder {
     // Vertex-on-vertex points: where a contact can occur without its patch
     // being a candidate (DESIGN §3; a contact occurring with its point inside
     // its edge is always a candidate).
-    for (int o = 0; o < static_cast<int>(model_.task().statics.size()); ++o)
-      for (int j = 0; j < static_cast<int>(model_.task().statics[o].vertices.size()); ++j)
-        for (const Point& b : rb_) touches_.push_back(sub<P>(static_vertex(o, j), b));
+    const int nb = static_cast<int>(rb_.size());
+    for (int o = 0; o < static_cast<int>(model_.task().statics.size()); ++o) {
+      const int na = static_cast<int>(model_.task().statics[o].vertices.size());
+      for (int j = 0; j < na; ++j)
+        for (int i = 0; i < nb; ++i) {
+          Point t = sub<P>(static_vertex(o, j), rb_[i]);
+          touches_.push_back(t);
+          touch_xy_.push_back({P::to_double(t.x), P::to_double(t.y)});
+          auto& ids = touch_contacts_[t];
+          for (auto key : {std::tuple{1, i, o, j}, std::tuple{1, i, o, (j + na - 1) % na},
+                           std::tuple{2, i, o, j}, std::tuple{2, (i + nb - 1) % nb, o, j}})
+            ids.push_back(id_of_.at(key));
+        }
+    }
 
     for (const Group& g : groups_) {
       std::vector<FT> breaks;
@@ -367,8 +394,9 @@ class SliceBuilder {
               breaks.push_back(param(g.line, *x));
           }
         }
-        for (const Point& t : touches_) {
-          if (!pa.box.contains(P::to_double(t.x), P::to_double(t.y))) continue;
+        for (std::size_t k = 0; k < touches_.size(); ++k) {
+          if (!pa.box.contains(touch_xy_[k].first, touch_xy_[k].second)) continue;
+          const Point& t = touches_[k];
           if (P::sign(g.line.at(t.x, t.y)) == 0 && on_segment(t, pa.from, pa.to))
             breaks.push_back(param(g.line, t));
         }
@@ -456,6 +484,9 @@ class SliceBuilder {
   std::vector<Patch> all_patches_;
   std::vector<Group> groups_;
   std::vector<Point> touches_;
+  std::vector<std::pair<double, double>> touch_xy_;
+  std::map<Point, std::vector<int>, PtLess<P>> touch_contacts_;
+  std::map<std::tuple<int, int, int, int>, int> id_of_;  // (type, moving, object, fixed) -> id
   std::vector<std::optional<Line<FT>>> surface_lines_, along_lines_;
   std::map<Point, std::optional<std::vector<int>>, PtLess<P>> points_;
   std::set<Point, PtLess<P>> absorbed_, endpoints_;
