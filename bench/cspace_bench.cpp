@@ -91,7 +91,9 @@ class Rng {
   std::mt19937_64 g_;
 };
 
-std::string str(const Rational& q) { return fineplan::to_string(q); }
+std::string str(const Rational& q) {
+  return fineplan::to_string(q);
+}
 
 // Concatenation through a stream (GCC 12 warns falsely, -Wrestrict, on
 // chains of std::string operator+ with literals).
@@ -124,7 +126,7 @@ Polygon moving_ngon(int n) {
 // A 160 x 50 block whose top (y = 0) has a 44 mm wide, 30 mm deep
 // rectangular notch, counter-clockwise.
 Polygon notch_block() {
-  const int v[8][2] = {{-80, -50}, {80, -50}, {80, 0}, {22, 0},
+  const int v[8][2] = {{-80, -50}, {80, -50},  {80, 0},  {22, 0},
                        {22, -30},  {-22, -30}, {-22, 0}, {-80, 0}};
   Polygon out;
   for (const auto& p : v) out.push_back({Rational(p[0]), Rational(p[1])});
@@ -249,10 +251,16 @@ struct Fixture {
       const int j = static_cast<int>(rng.uniform(0, na - 1));
       Rational k;
       switch (rng.uniform(0, 7)) {
-        case 0: k = 0; break;
-        case 1: k = 1; break;
+        case 0:
+          k = 0;
+          break;
+        case 1:
+          k = 1;
+          break;
         case 2:
-        case 3: k = Rational(1, 2); break;
+        case 3:
+          k = Rational(1, 2);
+          break;
         default: {
           const std::int64_t q = rng.uniform(2, 20);
           k = Rational(rng.uniform(1, q - 1), q);
@@ -264,9 +272,7 @@ struct Fixture {
       t.canonicalize();
       const Orientation phi = Orientation::from_t(t);
       const Rational c = phi.cos(), s = phi.sin();
-      auto rot = [&](const Point2& b) -> Point2 {
-        return {c * b.x - s * b.y, s * b.x + c * b.y};
-      };
+      auto rot = [&](const Point2& b) -> Point2 { return {c * b.x - s * b.y, s * b.x + c * b.y}; };
       Point2 p;
       std::string name;
       if (type1) {
@@ -299,7 +305,8 @@ struct Fixture {
     degen_sanity_failures = sanity_failures;
     // Too few boundary configurations: fill up with ones inside the C-obstacle
     // (still exactly on a C-surface).
-    for (std::size_t q = 0; degenerate.size() < static_cast<std::size_t>(kBatch) && q < inside.size(); ++q)
+    for (std::size_t q = 0;
+         degenerate.size() < static_cast<std::size_t>(kBatch) && q < inside.size(); ++q)
       degenerate.push_back(inside[q]);
   }
 
@@ -310,25 +317,31 @@ struct Fixture {
       int f = 0, c = 0, o = 0;
       for (const Config& x : cs) {
         switch (classify<ExactPolicy>(model, x.x, x.y, x.phi).kind) {
-          case ConfigClass::Free: ++f; break;
-          case ConfigClass::Contact: ++c; break;
-          case ConfigClass::Obstacle: ++o; break;
+          case ConfigClass::Free:
+            ++f;
+            break;
+          case ConfigClass::Contact:
+            ++c;
+            break;
+          case ConfigClass::Obstacle:
+            ++o;
+            break;
         }
       }
       return cat(f, " free, ", c, " contact, ", o, " obstacle");
     };
     double bits = 0;
     for (const Config& c : generic) bits += mpz_sizeinbase(c.phi.u().get_mpz_t(), 2);
-    std::fprintf(stderr,
-                 "[fixture n=%d] %zu basic contacts, %zu piece pairs; generic: %s, mean |u| of "
-                 "t=u/w %.1f bits, float wrong %d/%zu; degenerate (%d attempts, %d sanity "
-                 "failures): %s, float wrong %d/%zu, moved by (1e-10, 1e-10) mm: float wrong %d/%zu; "
-                 "slice float label mismatches: t=1/7 %d, 17deg %d\n",
-                 n, model.contacts().size(), model.pairs().size(), mix(generic).c_str(),
-                 bits / generic.size(), generic_wrong, generic.size(), degen_attempts,
-                 degen_sanity_failures, mix(degenerate).c_str(), degenerate_wrong,
-                 degenerate.size(), near_wrong, degenerate.size(), slice_wrong_rational,
-                 slice_wrong_degrees);
+    std::fprintf(
+        stderr,
+        "[fixture n=%d] %zu basic contacts, %zu piece pairs; generic: %s, mean |u| of "
+        "t=u/w %.1f bits, float wrong %d/%zu; degenerate (%d attempts, %d sanity "
+        "failures): %s, float wrong %d/%zu, moved by (1e-10, 1e-10) mm: float wrong %d/%zu; "
+        "slice float label mismatches: t=1/7 %d, 17deg %d\n",
+        n, model.contacts().size(), model.pairs().size(), mix(generic).c_str(),
+        bits / generic.size(), generic_wrong, generic.size(), degen_attempts, degen_sanity_failures,
+        mix(degenerate).c_str(), degenerate_wrong, degenerate.size(), near_wrong, degenerate.size(),
+        slice_wrong_rational, slice_wrong_degrees);
   }
 };
 
@@ -420,7 +433,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
       Sample& s = samples_[key][policy];
       const double near = r.counters.count("near_wrong") ? counter("near_wrong") : -1;
       const Entry e{us, counter("fallback"), counter("wrong"), near};
-      if (aggregate) s.median = e;
+      if (aggregate)
+        s.median = e;
       else {
         s.sum += us;
         ++s.count;
@@ -443,12 +457,13 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const std::string near = f.near_wrong < 0 ? "-" : cat(static_cast<int>(f.near_wrong));
       std::snprintf(line, sizeof line, "| %s | %d | %.3f | %.3f | %.1f | %.2f | %.0f | %s |\n",
                     key.kind.c_str(), key.n, e.cpu_per_call, f.cpu_per_call,
-                    f.cpu_per_call > 0 ? e.cpu_per_call / f.cpu_per_call : 0.0, e.fallback,
-                    f.wrong, near.c_str());
+                    f.cpu_per_call > 0 ? e.cpu_per_call / f.cpu_per_call : 0.0, e.fallback, f.wrong,
+                    near.c_str());
       out << line;
     }
     out << "(CPU time per call; classify: per configuration (batches of " << kBatch
-        << "), slice: per slice; median of repetitions when repeated. float wrong: of the " << kBatch
+        << "), slice: per slice; median of repetitions when repeated. float wrong: of the "
+        << kBatch
         << " configurations (classify) or slice vertices+edges whose contact set differs "
            "(slice))\n";
   }
@@ -473,10 +488,14 @@ class RatioReporter : public benchmark::ConsoleReporter {
   };
   static double multiplier(benchmark::TimeUnit u) {
     switch (u) {
-      case benchmark::kNanosecond: return 1e-9;
-      case benchmark::kMicrosecond: return 1e-6;
-      case benchmark::kMillisecond: return 1e-3;
-      case benchmark::kSecond: return 1;
+      case benchmark::kNanosecond:
+        return 1e-9;
+      case benchmark::kMicrosecond:
+        return 1e-6;
+      case benchmark::kMillisecond:
+        return 1e-3;
+      case benchmark::kSecond:
+        return 1;
     }
     return 1;
   }
