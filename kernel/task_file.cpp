@@ -190,7 +190,8 @@ MapView Parser::map(const YAML::Node& node, const std::string& key,
       fail(at(k, at(node)), shown, "a key must be a plain name, found " + describe(k),
            "use one of the keys allowed " + where_text);
     }
-    const std::string name = k.Scalar();
+    const std::string name =
+        k.Scalar();  // NOLINT(performance-unnecessary-copy-initialization): outlives k
     const std::string path = child(key, name);
     if (view.find(name)) {
       fail(at(k, at(node)), path, "the key appears twice in the same map",
@@ -477,7 +478,7 @@ void Parser::check_contact(const YAML::Node& node, const std::string& key, const
       "`eI/OBJ.vJ` (edge I of the moving part on vertex J of OBJ)";
   if (!node.IsScalar())
     fail(at(node), key, "expected a contact name, found " + describe(node), fix);
-  const std::string text = node.Scalar();
+  const std::string text = node.Scalar();  // NOLINT(performance-unnecessary-copy-initialization)
   std::smatch m;
   if (!std::regex_match(text, m, pattern) || m[1] == m[4]) {
     fail(at(node), key, in_quotes(text) + " is not a basic-contact name", fix);
