@@ -190,8 +190,8 @@ MapView Parser::map(const YAML::Node& node, const std::string& key,
       fail(at(k, at(node)), shown, "a key must be a plain name, found " + describe(k),
            "use one of the keys allowed " + where_text);
     }
-    const std::string name =
-        k.Scalar();  // NOLINT(performance-unnecessary-copy-initialization): outlives k
+    // NOLINTNEXTLINE(performance-unnecessary-copy-initialization): outlives k
+    const std::string name = k.Scalar();
     const std::string path = child(key, name);
     if (view.find(name)) {
       fail(at(k, at(node)), path, "the key appears twice in the same map",
