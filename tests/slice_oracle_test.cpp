@@ -1,0 +1,793 @@
+// compute_slice<ExactPolicy> against an independent exact construction of
+// the C-obstacle at one orientation (INTERFACE §4 `slice`).
+//
+// At fixed phi the C-obstacle is {p : int(p + R B) meets int(A)}, the
+// interior of A (+) (-R B), united over the static objects. We build it with
+// CGAL (Simple_cartesian<Gmpq>, exact) and, because Debian's CGAL 5.5.1 is
+// known to lose holes of some Minkowski sums (DESIGN §10), three ways:
+//   rc   CGAL::minkowski_sum_2 (reduced convolution, the default),
+//   ssab CGAL::minkowski_sum_2 with Small_side_angle_bisector_decomposition_2,
+//   tri  our own: ear-clipping triangulations of A and -R B, the convex hull
+//        of each pair of triangles, joined with Boolean_set_operations_2.
+// The sum (tri) is trusted only when ssab and tri have an empty symmetric
+// difference; rc disagreeing is printed as CGAL's bug, not fineplan's.
+// Then, exactly:
+//   (a) every edge of the trusted boundary (outer and holes) is covered by
+//       the slice's edges and vertices (as point sets);
+//   (b) every slice edge lies on that boundary, or is a zero-width slit that
+//       the regularized sum drops: inside the closed sum, with obstacle on
+//       both sides (classified by the oracle a tiny rational offset away);
+//   (c) every slice vertex lies in the closed sum (on its boundary or, for a
+//       slit, inside), and by (d) is not obstacle: so it is on the true
+//       boundary closure(O) \ O;
+//   (d) each edge's contact set equals the oracle's at its 1/4, 1/2, 3/4
+//       points, each vertex's at its point (classify_oracle_test's oracle);
+//   (e) the slice is a planar graph of maximal segments: endpoints are
+//       vertices, no vertex inside an edge, no overlaps or crossings, no
+//       vertex between two collinear edges with its own contact set;
+//   (f) completeness, slits included: at this orientation every
+//       configuration where some basic contact occurs exactly (k = m/12, 1/7)
+//       and the oracle says contact lies on the slice with the oracle's set.
+// CGAL is included by this test file only (compile time, DESIGN §10).
+#include <gtest/gtest.h>
+
+// Sanitizer builds (the debug preset: ASan + UBSan, -fno-sanitize-recover)
+// cannot run CGAL's arrangements: CGAL 5.5.1 downcasts arrangement face
+// handles in a way UBSan's vptr check rejects (Arrangement_2_iterators.h:293
+// and :458, reached from minkowski_sum_2 and from Polygon_set_2), and the run
+// aborts inside CGAL. There the CGAL checks (a)-(c) are compiled out and only
+// the oracle checks (d)-(f) run; the release build runs everything.
+#if defined(__SANITIZE_ADDRESS__)
+#define FINEPLAN_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
+#define FINEPLAN_SANITIZED 1
+#endif
+#endif
+
+#ifndef FINEPLAN_SANITIZED
+#include <CGAL/Gmpq.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Small_side_angle_bisector_decomposition_2.h>
+#include <CGAL/minkowski_sum_2.h>
+#endif
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cspace/classify.h"  // ConfigClass only
+#include "cspace/contact_model.h"
+#include "cspace/slice.h"
+#include "kernel/polygon.h"
+#include "kernel/task.h"
+
+namespace fineplan {
+namespace {
+
+namespace fs = std::filesystem;
+
+// ---------------------------------------------------------------------------
+// Plane vectors and the independent contact oracle (as in
+// classify_oracle_test.cpp: plane geometry only, no cspace code).
+
+// p / q in lowest terms (mpq_class(p, q) is not canonicalized, and GMP's
+// arithmetic and comparisons require canonical operands).
+Rational frac(long p, long q) {
+  Rational r(p, q);
+  r.canonicalize();
+  return r;
+}
+
+struct Vec {
+  Rational x, y;
+  friend bool operator==(const Vec& a, const Vec& b) { return a.x == b.x && a.y == b.y; }
+};
+Vec operator+(const Vec& a, const Vec& b) {
+  return {a.x + b.x, a.y + b.y};
+}
+Vec operator-(const Vec& a, const Vec& b) {
+  return {a.x - b.x, a.y - b.y};
+}
+Vec scale(const Rational& k, const Vec& a) {
+  return {k * a.x, k * a.y};
+}
+Rational dot(const Vec& a, const Vec& b) {
+  return a.x * b.x + a.y * b.y;
+}
+Rational cross(const Vec& a, const Vec& b) {
+  return a.x * b.y - a.y * b.x;
+}
+Vec perp(const Vec& a) {
+  return {-a.y, a.x};
+}
+Vec vec(const Point2& p) {
+  return {p.x, p.y};
+}
+Point2 point(const Vec& v) {
+  return {v.x, v.y};
+}
+bool vec_less(const Vec& a, const Vec& b) {
+  return a.x < b.x || (a.x == b.x && a.y < b.y);
+}
+
+std::string str(const Vec& v) {
+  std::ostringstream out;
+  out << '(' << to_string(v.x) << ", " << to_string(v.y) << ')';
+  return out.str();
+}
+
+struct Rotation {
+  Rational c, s;
+  explicit Rotation(const Orientation& phi) {
+    const Integer& u = phi.u();
+    const Integer& w = phi.w();
+    const Rational n = Rational(u * u + w * w);
+    c = Rational(w * w - u * u) / n;
+    s = Rational(2 * u * w) / n;
+  }
+  Vec operator()(const Vec& b) const { return {c * b.x - s * b.y, s * b.x + c * b.y}; }
+};
+
+// "vI/OBJ.eJ" or "eI/OBJ.vJ" (INTERFACE §2).
+std::string contact_name(char moving, std::size_t i, const std::string& object, char fixed,
+                         std::size_t j) {
+  std::ostringstream out;
+  out << moving << i << '/' << object << '.' << fixed << j;
+  return out.str();
+}
+
+struct OracleAnswer {
+  ConfigClass kind = ConfigClass::Free;
+  std::vector<std::string> contacts;  // sorted
+};
+
+std::string describe(const OracleAnswer& a) {
+  std::ostringstream out;
+  out << to_string(a.kind) << " [";
+  for (std::size_t i = 0; i < a.contacts.size(); ++i) out << (i ? ", " : "") << a.contacts[i];
+  out << "]";
+  return out.str();
+}
+
+OracleAnswer oracle(const Task& task, const Vec& p, const Orientation& phi) {
+  const Rotation R(phi);
+  const Polygon& B = task.moving.vertices;
+  const std::size_t nb = B.size();
+  Polygon moved(nb);
+  for (std::size_t i = 0; i < nb; ++i) moved[i] = point(p + R(vec(B[i])));
+  OracleAnswer out;
+  for (const StaticObject& obj : task.statics)
+    if (interiors_overlap(moved, obj.vertices)) {
+      out.kind = ConfigClass::Obstacle;
+      return out;
+    }
+  for (const StaticObject& obj : task.statics) {
+    const Polygon& A = obj.vertices;
+    const std::size_t na = A.size();
+    for (std::size_t i = 0; i < nb; ++i)
+      for (std::size_t j = 0; j < na; ++j) {
+        if (on_closed_segment(moved[i], A[j], A[(j + 1) % na]))
+          out.contacts.push_back(contact_name('v', i, obj.name, 'e', j));
+        if (on_closed_segment(A[j], moved[i], moved[(i + 1) % nb]))
+          out.contacts.push_back(contact_name('e', i, obj.name, 'v', j));
+      }
+  }
+  std::sort(out.contacts.begin(), out.contacts.end());
+  if (!out.contacts.empty()) out.kind = ConfigClass::Contact;
+  return out;
+}
+
+// ---------------------------------------------------------------------------
+// Fixtures and orientations.
+
+struct Fixture {
+  std::string name;
+  fs::path task;
+};
+std::ostream& operator<<(std::ostream& out, const Fixture& f) {
+  return out << f.name;
+}
+
+std::vector<Fixture> fixtures() {
+  std::vector<Fixture> out;
+  const fs::path dir = fs::path(FINEPLAN_TEST_DATA) / "corpus";
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string file = entry.path().filename().string();
+    if (entry.path().extension() != ".yaml" || file.find(".expect.") != std::string::npos) continue;
+    out.push_back({entry.path().stem().string(), entry.path()});
+  }
+  out.push_back({"block_corner", fs::path(FINEPLAN_EXAMPLES) / "block_corner.yaml"});
+  std::sort(out.begin(), out.end(),
+            [](const Fixture& a, const Fixture& b) { return a.name < b.name; });
+  return out;
+}
+
+std::optional<Rational> rational_sqrt(const Rational& q) {
+  Rational c = q;
+  c.canonicalize();
+  if (sgn(c) < 0 || !mpz_perfect_square_p(c.get_num_mpz_t()) ||
+      !mpz_perfect_square_p(c.get_den_mpz_t()))
+    return std::nullopt;
+  Integer n, d;
+  mpz_sqrt(n.get_mpz_t(), c.get_num_mpz_t());
+  mpz_sqrt(d.get_mpz_t(), c.get_den_mpz_t());
+  return Rational(n, d);
+}
+
+// t = 0, t = inf, every rational orientation at which a moving edge is
+// parallel to a static edge (R g parallel to +-d: t = (g x d)/(|g||d| + g.d)),
+// and three random rationals (fixed seed per fixture).
+std::vector<Orientation> orientations(const Fixture& f, const Task& task) {
+  std::vector<Orientation> out{Orientation(), Orientation::infinity()};
+  auto add = [&](const Orientation& o) {
+    if (std::find(out.begin(), out.end(), o) == out.end()) out.push_back(o);
+  };
+  const Polygon& B = task.moving.vertices;
+  for (std::size_t i = 0; i < B.size(); ++i) {
+    const Vec g = vec(B[(i + 1) % B.size()]) - vec(B[i]);
+    for (const StaticObject& obj : task.statics)
+      for (std::size_t j = 0; j < obj.vertices.size(); ++j) {
+        const Vec d0 = vec(obj.vertices[(j + 1) % obj.vertices.size()]) - vec(obj.vertices[j]);
+        for (int sign : {1, -1}) {
+          const Vec d = scale(Rational(sign), d0);
+          auto len = rational_sqrt(dot(g, g) * dot(d, d));
+          if (!len) continue;
+          const Rational den = *len + dot(g, d);
+          add(sgn(den) == 0 ? Orientation::infinity() : Orientation::from_t(cross(g, d) / den));
+        }
+      }
+  }
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char ch : f.name) h = (h ^ ch) * 1099511628211ull;
+  std::mt19937_64 rng(h);
+  for (int k = 0; k < 3; ++k) {
+    const int q = std::uniform_int_distribution<int>(2, 9)(rng);
+    const int p = std::uniform_int_distribution<int>(-3 * q, 3 * q)(rng);
+    add(Orientation::from_t(frac(p, q)));
+  }
+  return out;
+}
+
+struct Seg {
+  Vec a, b;
+};
+
+#ifndef FINEPLAN_SANITIZED
+// ---------------------------------------------------------------------------
+// The C-obstacle with CGAL, three ways.
+
+using K = CGAL::Simple_cartesian<CGAL::Gmpq>;
+using CPoint = K::Point_2;
+using CPolygon = CGAL::Polygon_2<K>;
+using CPwh = CGAL::Polygon_with_holes_2<K>;
+using CSet = CGAL::Polygon_set_2<K>;
+
+CGAL::Gmpq gq(const Rational& q) {
+  return CGAL::Gmpq(q.get_mpq_t());
+}
+Rational rq(const CGAL::Gmpq& g) {
+  return Rational(g.mpq());
+}
+CPoint cpoint(const Vec& v) {
+  return CPoint(gq(v.x), gq(v.y));
+}
+Vec from_cgal(const CPoint& p) {
+  return {rq(p.x()), rq(p.y())};
+}
+
+CPolygon cpolygon(const std::vector<Vec>& vs) {
+  CPolygon poly;
+  for (const Vec& v : vs) poly.push_back(cpoint(v));
+  return poly;
+}
+
+// Ear clipping of a simple counter-clockwise polygon (exact): straight
+// vertices are dropped, then strictly convex ears whose closed triangle holds
+// no other vertex are cut off.
+std::vector<std::array<Vec, 3>> triangulate(std::vector<Vec> poly) {
+  std::vector<std::array<Vec, 3>> out;
+  auto turn = [](const Vec& a, const Vec& b, const Vec& c) { return sgn(cross(b - a, c - a)); };
+  auto in_closed_triangle = [&](const Vec& p, const Vec& a, const Vec& b, const Vec& c) {
+    return turn(a, b, p) >= 0 && turn(b, c, p) >= 0 && turn(c, a, p) >= 0;
+  };
+  while (poly.size() > 3) {
+    const std::size_t n = poly.size();
+    bool cut = false;
+    for (std::size_t i = 0; i < n && !cut; ++i) {
+      const Vec &a = poly[(i + n - 1) % n], &b = poly[i], &c = poly[(i + 1) % n];
+      const int t = turn(a, b, c);
+      if (t == 0) {  // straight vertex: the region stays the same without it
+        poly.erase(poly.begin() + i);
+        cut = true;
+        break;
+      }
+      if (t < 0) continue;
+      bool empty = true;
+      for (std::size_t k = 0; k < n && empty; ++k) {
+        const Vec& q = poly[k];
+        if (q == a || q == b || q == c) continue;
+        if (in_closed_triangle(q, a, b, c)) empty = false;
+      }
+      if (!empty) continue;
+      out.push_back({a, b, c});
+      poly.erase(poly.begin() + i);
+      cut = true;
+    }
+    if (!cut) throw std::runtime_error("ear clipping found no ear");
+  }
+  if (poly.size() == 3 && turn(poly[0], poly[1], poly[2]) > 0)
+    out.push_back({poly[0], poly[1], poly[2]});
+  return out;
+}
+
+// Convex hull (monotone chain, collinear points dropped), counter-clockwise.
+std::vector<Vec> convex_hull(std::vector<Vec> pts) {
+  std::sort(pts.begin(), pts.end(), vec_less);
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  if (pts.size() < 3) return pts;
+  std::vector<Vec> h(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && sgn(cross(h[k - 1] - h[k - 2], pts[i] - h[k - 2])) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, lo = k + 1; i-- > 0;) {
+    while (k >= lo && sgn(cross(h[k - 1] - h[k - 2], pts[i] - h[k - 2])) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+CSet sum_by_triangles(const std::vector<Vec>& A, const std::vector<Vec>& M) {
+  const auto ta = triangulate(A), tm = triangulate(M);
+  std::vector<CPolygon> pieces;
+  for (const auto& s : ta)
+    for (const auto& t : tm) {
+      std::vector<Vec> pts;
+      for (const Vec& a : s)
+        for (const Vec& m : t) pts.push_back(a + m);
+      pieces.push_back(cpolygon(convex_hull(pts)));
+    }
+  CSet out;
+  out.join(pieces.begin(), pieces.end());
+  return out;
+}
+
+bool same_set(const CSet& a, const CSet& b) {
+  CSet d = a;
+  d.symmetric_difference(b);
+  return d.is_empty();
+}
+
+struct CObstacle {
+  static constexpr bool available = true;
+  CSet set;                   // the closed (regularized) C-obstacle
+  std::vector<Seg> boundary;  // its outer boundaries and holes
+  int holes = 0;
+  std::vector<std::string> notes;  // strategy disagreements
+  bool trusted = true;
+  bool in_closure(const Vec& x) const {
+    return set.oriented_side(cpoint(x)) != CGAL::ON_NEGATIVE_SIDE;
+  }
+  bool in_interior(const Vec& x) const {
+    return set.oriented_side(cpoint(x)) == CGAL::ON_POSITIVE_SIDE;
+  }
+};
+
+CObstacle c_obstacle(const Task& task, const Orientation& phi) {
+  const Rotation R(phi);
+  std::vector<Vec> M;  // -R B, still counter-clockwise
+  for (const Point2& b : task.moving.vertices) M.push_back(scale(Rational(-1), R(vec(b))));
+  CObstacle out;
+  for (const StaticObject& obj : task.statics) {
+    std::vector<Vec> A;
+    for (const Point2& a : obj.vertices) A.push_back(vec(a));
+    const CPolygon pa = cpolygon(A), pm = cpolygon(M);
+    const CSet ssab(
+        CGAL::minkowski_sum_2(pa, pm, CGAL::Small_side_angle_bisector_decomposition_2<K>()));
+    const CSet tri = sum_by_triangles(A, M);
+    if (!same_set(ssab, tri)) {
+      out.notes.push_back(obj.name + ": CGAL's SSAB decomposition differs from the triangles");
+      out.trusted = false;
+    }
+    const CSet rc(CGAL::minkowski_sum_2(pa, pm));
+    if (!same_set(rc, tri))
+      out.notes.push_back(obj.name +
+                          ": CGAL's reduced convolution differs from the decompositions");
+    out.set.join(tri);
+  }
+  std::vector<CPwh> parts;
+  out.set.polygons_with_holes(std::back_inserter(parts));
+  auto add_edges = [&](const CPolygon& poly) {
+    for (auto e = poly.edges_begin(); e != poly.edges_end(); ++e)
+      out.boundary.push_back({from_cgal(e->source()), from_cgal(e->target())});
+  };
+  for (const CPwh& part : parts) {
+    add_edges(part.outer_boundary());
+    for (auto h = part.holes_begin(); h != part.holes_end(); ++h) {
+      add_edges(*h);
+      ++out.holes;
+    }
+  }
+  return out;
+}
+
+#else  // FINEPLAN_SANITIZED: no C-obstacle; checks (a)-(c) are skipped.
+
+struct CObstacle {
+  static constexpr bool available = false;
+  std::vector<Seg> boundary;
+  int holes = 0;
+  std::vector<std::string> notes;
+  bool trusted = true;
+  bool in_closure(const Vec&) const { return true; }
+  bool in_interior(const Vec&) const { return true; }
+};
+
+CObstacle c_obstacle(const Task&, const Orientation&) {
+  return {};
+}
+
+#endif  // FINEPLAN_SANITIZED
+
+// ---------------------------------------------------------------------------
+// Covering one segment by collinear pieces.
+
+bool collinear(const Vec& p, const Vec& q, const Vec& x) {
+  return sgn(cross(q - p, x - p)) == 0;
+}
+Rational param(const Vec& p, const Vec& q, const Vec& x) {
+  return dot(x - p, q - p) / dot(q - p, q - p);
+}
+Vec at(const Vec& p, const Vec& q, const Rational& s) {
+  return p + scale(s, q - p);
+}
+
+struct Cover {
+  std::vector<std::pair<Rational, Rational>> open, closed;  // lo < hi, in the segment's parameter
+  std::vector<Rational> points;
+  void add_segment(const Vec& p, const Vec& q, const Vec& a, const Vec& b, bool is_open) {
+    if (!collinear(p, q, a) || !collinear(p, q, b)) return;
+    Rational s = param(p, q, a), t = param(p, q, b);
+    if (t < s) std::swap(s, t);
+    (is_open ? open : closed).push_back({s, t});
+  }
+  void add_point(const Vec& p, const Vec& q, const Vec& x) {
+    if (collinear(p, q, x)) points.push_back(param(p, q, x));
+  }
+  bool covers(const Rational& s) const {
+    for (const auto& [lo, hi] : open)
+      if (lo < s && s < hi) return true;
+    for (const auto& [lo, hi] : closed)
+      if (lo <= s && s <= hi) return true;
+    return std::find(points.begin(), points.end(), s) != points.end();
+  }
+  // Parameters in [0, 1] (the ends only when `ends`) at which the cover has
+  // a gap: each breakpoint and each midpoint between breakpoints is tested,
+  // which decides every point since the cover is constant between them.
+  std::vector<Rational> gaps(bool ends) const {
+    std::vector<Rational> br{0, 1};
+    auto take = [&](const Rational& s) {
+      if (0 < s && s < 1) br.push_back(s);
+    };
+    for (const auto& [lo, hi] : open) take(lo), take(hi);
+    for (const auto& [lo, hi] : closed) take(lo), take(hi);
+    for (const Rational& s : points) take(s);
+    std::sort(br.begin(), br.end());
+    br.erase(std::unique(br.begin(), br.end()), br.end());
+    std::vector<Rational> out;
+    for (std::size_t i = 0; i < br.size(); ++i) {
+      const bool end = i == 0 || i + 1 == br.size();
+      if ((!end || ends) && !covers(br[i])) out.push_back(br[i]);
+      if (i + 1 < br.size()) {
+        const Rational mid = (br[i] + br[i + 1]) / 2;
+        if (!covers(mid)) out.push_back(mid);
+      }
+    }
+    return out;
+  }
+};
+
+// ---------------------------------------------------------------------------
+
+struct SliceCheck {
+  explicit SliceCheck(const ContactModel& m) : model(m) {}
+  const ContactModel& model;
+  int failures = 0;
+  std::ostringstream log;
+
+  template <class... T>
+  void fail(const T&... parts) {
+    ++failures;
+    if (failures <= 12) {
+      log << "  - ";
+      (log << ... << parts);
+      log << "\n";
+    }
+  }
+
+  std::vector<std::string> names(const std::vector<int>& ids) const {
+    std::vector<std::string> out;
+    for (int id : ids) out.push_back(model.contacts()[id].name);
+    return out;
+  }
+};
+
+// Checks (a)-(f) of one slice against the trusted C-obstacle; counts slit
+// edges into `slits`.
+void check_slice(const Task& task, const Orientation& phi, const CObstacle& cob,
+                 const Slice<ExactPolicy>& slice, SliceCheck& ck, int& slits) {
+  std::vector<Vec> verts;
+  for (const auto& v : slice.vertices) verts.push_back({v.at.x, v.at.y});
+  struct E {
+    Vec a, b;
+    std::vector<std::string> contacts;
+  };
+  std::vector<E> edges;
+  for (const auto& e : slice.edges) {
+    const Vec a{e.from.x, e.from.y}, b{e.to.x, e.to.y};
+    if (a == b)
+      ck.fail("(e) zero-length edge at ", str(a));  // and left out of the checks below
+    else
+      edges.push_back({a, b, ck.names(e.contacts)});
+  }
+
+  // (a) the boundary is covered by the slice.
+  for (const Seg& s : cob.boundary) {
+    Cover cover;
+    for (const E& e : edges) cover.add_segment(s.a, s.b, e.a, e.b, true);
+    for (const Vec& v : verts) cover.add_point(s.a, s.b, v);
+    for (const Rational& g : cover.gaps(true))
+      ck.fail("(a) boundary point ", str(at(s.a, s.b, g)), " of the Minkowski edge ", str(s.a), "-",
+              str(s.b), " is on no slice edge or vertex");
+  }
+
+  // (b) every slice edge is on the boundary or a slit.
+  for (const E& e : edges) {
+    if (!vec_less(e.a, e.b)) ck.fail("(e) edge ", str(e.a), "-", str(e.b), " not from < to");
+    if (!cob.available) continue;
+    Cover cover;
+    for (const Seg& s : cob.boundary) cover.add_segment(e.a, e.b, s.a, s.b, false);
+    bool slit = false;
+    for (const Rational& g : cover.gaps(false)) {
+      const Vec x = at(e.a, e.b, g);
+      const Vec n = perp(e.b - e.a);
+      const Vec off = scale(Rational(1, 1000000000) / (abs(n.x) + abs(n.y)), n);
+      const bool both = oracle(task, x + off, phi).kind == ConfigClass::Obstacle &&
+                        oracle(task, x - off, phi).kind == ConfigClass::Obstacle;
+      if (!cob.in_interior(x) || !both)
+        ck.fail("(b) slice edge ", str(e.a), "-", str(e.b), " at ", str(x),
+                " is neither on the Minkowski boundary nor a slit");
+      slit = true;
+    }
+    slits += slit;
+  }
+
+  // (c) vertices in the closed sum; (d) contact sets.
+  for (std::size_t i = 0; i < verts.size(); ++i) {
+    const Vec& v = verts[i];
+    if (!cob.in_closure(v)) ck.fail("(c) slice vertex ", str(v), " is outside the C-obstacle");
+    const OracleAnswer o = oracle(task, v, phi);
+    const auto want = ck.names(slice.vertices[i].contacts);
+    if (o.kind != ConfigClass::Contact || o.contacts != want)
+      ck.fail("(d) vertex ", str(v), ": slice ", describe({ConfigClass::Contact, want}),
+              ", oracle ", describe(o));
+  }
+  for (const E& e : edges)
+    for (const Rational& k : {Rational(1, 4), Rational(1, 2), Rational(3, 4)}) {
+      const Vec x = at(e.a, e.b, k);
+      const OracleAnswer o = oracle(task, x, phi);
+      if (o.kind != ConfigClass::Contact || o.contacts != e.contacts)
+        ck.fail("(d) edge ", str(e.a), "-", str(e.b), " at ", str(x), ": slice ",
+                describe({ConfigClass::Contact, e.contacts}), ", oracle ", describe(o));
+    }
+
+  // (e) planar graph of maximal segments.
+  std::set<std::pair<Rational, Rational>> vset;
+  for (const Vec& v : verts) vset.insert({v.x, v.y});
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const E& e = edges[i];
+    for (const Vec& end : {e.a, e.b})
+      if (!vset.count({end.x, end.y}))
+        ck.fail("(e) edge ", str(e.a), "-", str(e.b), ": endpoint ", str(end), " is no vertex");
+    for (const Vec& v : verts)
+      if (collinear(e.a, e.b, v)) {
+        const Rational s = param(e.a, e.b, v);
+        if (0 < s && s < 1)
+          ck.fail("(e) vertex ", str(v), " inside edge ", str(e.a), "-", str(e.b));
+      }
+    for (std::size_t j = i + 1; j < edges.size(); ++j) {
+      const E& g = edges[j];
+      if (collinear(e.a, e.b, g.a) && collinear(e.a, e.b, g.b)) {
+        Rational s = param(e.a, e.b, g.a), t = param(e.a, e.b, g.b);
+        if (t < s) std::swap(s, t);
+        if (s < 1 && t > 0)
+          ck.fail("(e) edges ", str(e.a), "-", str(e.b), " and ", str(g.a), "-", str(g.b),
+                  " overlap");
+      } else if (segments_cross_properly(point(e.a), point(e.b), point(g.a), point(g.b))) {
+        ck.fail("(e) edges ", str(e.a), "-", str(e.b), " and ", str(g.a), "-", str(g.b), " cross");
+      }
+    }
+  }
+  for (std::size_t i = 0; i < verts.size(); ++i) {
+    std::vector<const E*> at_v;
+    for (const E& e : edges)
+      if (e.a == verts[i] || e.b == verts[i]) at_v.push_back(&e);
+    const auto own = ck.names(slice.vertices[i].contacts);
+    if (at_v.size() == 2 && at_v[0]->contacts == own && at_v[1]->contacts == own &&
+        collinear(at_v[0]->a, at_v[0]->b, at_v[1]->a) &&
+        collinear(at_v[0]->a, at_v[0]->b, at_v[1]->b))
+      ck.fail("(e) vertex ", str(verts[i]), " splits two collinear edges with its own set");
+  }
+
+  // (f) completeness: every exact contact configuration of a basic contact.
+  {
+    const Rotation R(phi);
+    const Polygon& B = task.moving.vertices;
+    std::vector<Rational> ks{Rational(1, 7)};  // k = m/12 and one odd one
+    for (int m = 0; m <= 12; ++m) ks.push_back(frac(m, 12));
+    for (const StaticObject& obj : task.statics) {
+      const Polygon& A = obj.vertices;
+      for (std::size_t i = 0; i < B.size(); ++i)
+        for (std::size_t j = 0; j < A.size(); ++j)
+          for (const Rational& k : ks) {
+            const Vec a1 = vec(A[j]), a2 = vec(A[(j + 1) % A.size()]);
+            const Vec b1 = R(vec(B[i])), b2 = R(vec(B[(i + 1) % B.size()]));
+            for (const Vec& p : {a1 + scale(k, a2 - a1) - b1, a1 - b1 - scale(k, b2 - b1)}) {
+              const OracleAnswer o = oracle(task, p, phi);
+              if (o.kind != ConfigClass::Contact) continue;
+              std::optional<std::vector<std::string>> on;
+              for (std::size_t m = 0; m < verts.size() && !on; ++m)
+                if (verts[m] == p) on = ck.names(slice.vertices[m].contacts);
+              for (const E& e : edges) {
+                if (on) break;
+                if (!collinear(e.a, e.b, p)) continue;
+                const Rational s = param(e.a, e.b, p);
+                if (0 < s && s < 1) on = e.contacts;
+              }
+              if (!on)
+                ck.fail("(f) contact configuration ", str(p), " ", describe(o),
+                        " is not on the slice");
+              else if (*on != o.contacts)
+                ck.fail("(f) at ", str(p), ": slice ", describe({ConfigClass::Contact, *on}),
+                        ", oracle ", describe(o));
+            }
+          }
+    }
+  }
+}
+
+class SliceOracleTest : public ::testing::TestWithParam<Fixture> {};
+
+TEST_P(SliceOracleTest, SlicesMatchTheMinkowskiSum) {
+  const Fixture& f = GetParam();
+  const Task task = load_task(f.task.string());
+  const ContactModel model(task);
+  int total_failures = 0;
+  for (const Orientation& phi : orientations(f, task)) {
+    const CObstacle cob = c_obstacle(task, phi);
+    SliceCheck ck(model);
+    if (!CObstacle::available && phi == Orientation())
+      std::cout << "[ slice    ] sanitizer build: CGAL checks (a)-(c) skipped, (d)-(f) run\n";
+    for (const std::string& note : cob.notes)
+      std::cout << "[ cgal     ] " << f.name << " t=" << phi.t_string() << ": " << note << "\n";
+    ASSERT_TRUE(cob.trusted) << f.name << " t=" << phi.t_string()
+                             << ": no two Minkowski-sum strategies agree";
+
+    const Slice<ExactPolicy> slice = compute_slice<ExactPolicy>(model, phi);
+    int slits = 0;
+    check_slice(task, phi, cob, slice, ck, slits);
+
+    std::cout << "[ slice    ] " << f.name << " t=" << phi.t_string() << ": "
+              << slice.vertices.size() << " vertices, " << slice.edges.size() << " edges (" << slits
+              << " on slits), Minkowski boundary " << cob.boundary.size() << " segments, "
+              << cob.holes << " holes; " << ck.failures << " failures\n";
+    if (ck.failures > 0)
+      ADD_FAILURE() << f.name << " slice at t=" << phi.t_string() << ": " << ck.failures
+                    << " failures\n"
+                    << ck.log.str();
+    total_failures += ck.failures;
+  }
+  RecordProperty("failures", total_failures);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixtures, SliceOracleTest, ::testing::ValuesIn(fixtures()),
+                         [](const ::testing::TestParamInfo<Fixture>& info) {
+                           return info.param.name;
+                         });
+
+// The construction itself on known sums: a unit square plus a unit square is
+// the 2 x 2 square; the pocket at phi = 0 has one hole, [2,4] x [2,4].
+TEST(SliceOracle, ConstructionSanity) {
+#ifdef FINEPLAN_SANITIZED
+  GTEST_SKIP() << "CGAL's arrangements cannot run under UBSan (see FINEPLAN_SANITIZED)";
+#else
+  const Task square = parse_task(
+      "format: 1\nstatic:\n  - name: s\n    vertices: [[0,0],[1,0],[1,1],[0,1]]\n"
+      "moving:\n  name: m\n  vertices: [[0,0],[1,0],[1,1],[0,1]]\n",
+      "inline.yaml");
+  const CObstacle c = c_obstacle(square, Orientation());
+  ASSERT_TRUE(c.trusted);
+  EXPECT_EQ(c.holes, 0);
+  CSet want(cpolygon({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}));
+  EXPECT_TRUE(same_set(c.set, want));
+
+  const Task pocket = load_task((fs::path(FINEPLAN_TEST_DATA) / "corpus" / "pocket.yaml").string());
+  const CObstacle p = c_obstacle(pocket, Orientation());
+  ASSERT_TRUE(p.trusted);
+  EXPECT_EQ(p.holes, 1);
+  EXPECT_EQ(p.set.oriented_side(cpoint({3, 3})), CGAL::ON_NEGATIVE_SIDE);
+  EXPECT_EQ(p.set.oriented_side(cpoint({2, 2})), CGAL::ON_ORIENTED_BOUNDARY);
+#endif
+}
+
+// The checks themselves catch defects: each deliberate damage to the correct
+// slice of two_static_objects at phi = 0 (which has slits) is reported.
+TEST(SliceOracle, ChecksCatchDamagedSlices) {
+  const Task task =
+      load_task((fs::path(FINEPLAN_TEST_DATA) / "corpus" / "two_static_objects.yaml").string());
+  const ContactModel model(task);
+  const Orientation phi;
+  const CObstacle cob = c_obstacle(task, phi);
+  const Slice<ExactPolicy> good = compute_slice<ExactPolicy>(model, phi);
+  auto failures = [&](const Slice<ExactPolicy>& s) {
+    SliceCheck ck(model);
+    int slits = 0;
+    check_slice(task, phi, cob, s, ck, slits);
+    return ck.failures;
+  };
+  auto find_edge = [&](const Slice<ExactPolicy>& s, int fx, int tx) {
+    for (std::size_t i = 0; i < s.edges.size(); ++i)
+      if (s.edges[i].from.x == fx && s.edges[i].from.y == 0 && s.edges[i].to.x == tx &&
+          s.edges[i].to.y == 0)
+        return i;
+    ADD_FAILURE() << "no edge (" << fx << ", 0)-(" << tx << ", 0)";
+    return std::size_t(0);
+  };
+  ASSERT_EQ(failures(good), 0);
+  {  // (a): a boundary edge missing
+    Slice<ExactPolicy> s = good;
+    s.edges.erase(s.edges.begin() + find_edge(s, 1, 3));
+    EXPECT_GT(failures(s), 0);
+  }
+  {  // (f): a slit edge missing (CGAL's regularized boundary cannot see it)
+    Slice<ExactPolicy> s = good;
+    s.edges.erase(s.edges.begin() + find_edge(s, 3, 5));
+    EXPECT_GT(failures(s), 0);
+  }
+  {  // (b): an edge off the boundary
+    Slice<ExactPolicy> s = good;
+    s.edges[find_edge(s, 1, 3)].from.y = Rational(1, 10);
+    EXPECT_GT(failures(s), 0);
+  }
+  {  // (d): a vertex with a wrong contact set
+    Slice<ExactPolicy> s = good;
+    s.vertices.front().contacts.pop_back();
+    EXPECT_GT(failures(s), 0);
+  }
+  {  // (e): an edge split at a vertex with its own contact set (not maximal)
+    Slice<ExactPolicy> s = good;
+    const std::size_t i = find_edge(s, 1, 3);
+    auto half = s.edges[i];
+    half.from = {Rational(2), Rational(0)};
+    s.edges[i].to = {Rational(2), Rational(0)};
+    s.edges.push_back(half);
+    s.vertices.push_back({{Rational(2), Rational(0)}, half.contacts});
+    EXPECT_GT(failures(s), 0);
+  }
+}
+
+}  // namespace
+}  // namespace fineplan
