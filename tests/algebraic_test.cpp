@@ -9,6 +9,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "tests/support/rationals.h"
+
 namespace fineplan {
 
 // gtest prints numbers by their decimals (found by ADL).
@@ -20,15 +22,7 @@ namespace {
 
 using Poly = std::vector<Rational>;
 
-Rational q(const char* s) {
-  return *parse_rational(s);
-}
-
-Rational pow10_inv(int k) {
-  Integer p;
-  mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(k));
-  return Rational(Integer(1), p);
-}
+using namespace testing_support;
 
 // ---- Independent polynomial arithmetic over Q --------------------------------
 

@@ -9,34 +9,17 @@
 #include <random>
 #include <stdexcept>
 
+#include "tests/support/mpfr_helpers.h"
+#include "tests/support/rationals.h"
+
 namespace fineplan {
 namespace {
 
-Rational q(const char* s) {
-  return *parse_rational(s);
-}
-
-Rational frac(long n, long d) {
-  Rational r{Integer(n), Integer(d)};
-  r.canonicalize();
-  return r;
-}
-
-Rational pow10_inv(int k) {
-  Integer p;
-  mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(k));
-  return Rational(Integer(1), p);
-}
+using namespace testing_support;
 
 // A high-precision MPFR scratch value for the checks.
 constexpr mpfr_prec_t kCheck = 2000;
-struct Big {
-  mpfr_t v;
-  Big() { mpfr_init2(v, kCheck); }
-  ~Big() { mpfr_clear(v); }
-  Big(const Big&) = delete;
-  Big& operator=(const Big&) = delete;
-};
+using Big = BigFloat<kCheck>;
 
 // sign(f(r) - x) decided from f(r) computed at 2000 bits with a given rounding,
 // compared with x exactly (mpfr_cmp_q). The caller chooses the rounding so the

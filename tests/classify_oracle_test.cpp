@@ -1,16 +1,12 @@
 // classify<ExactPolicy> against an independent oracle built from plane
 // geometry only (INTERFACE §2), on every corpus fixture and the default task.
 //
-// The oracle rotates the moving polygon exactly (rational cos, sin from
-// t = u/w), calls the configuration obstacle iff the moved polygon's interior
+// The oracle (tests/support/contact_oracle.h) rotates the moving polygon
+// exactly, calls the configuration obstacle iff the moved polygon's interior
 // meets a static polygon's interior (kernel/polygon.h interiors_overlap),
 // otherwise collects the basic contacts whose point lies on its closed edge
-// (on_closed_segment), and ranks their C-surface gradients computed directly:
-//   type 1 (moving vertex b on static edge d, nu = (d_y, -d_x)):
-//     (nu, nu . (J R b))
-//   type 2 (moving edge g on static vertex a, mu = (g_y, -g_x)):
-//     (-R mu, (J R mu) . (a - p))
-// by exact elimination written here. It shares no code with cspace/.
+// (on_closed_segment) and ranks their C-surface gradients computed directly,
+// by exact elimination. It shares no code with cspace/.
 //
 // 10^4 configurations per fixture (std::mt19937_64, fixed seed per fixture;
 // FINEPLAN_ORACLE_SAMPLES / FINEPLAN_ORACLE_SEED in the environment change both):
@@ -23,14 +19,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <array>
 #include <cstdlib>
-#include <filesystem>
 #include <iostream>
 #include <map>
 #include <random>
-#include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -39,237 +31,20 @@
 #include "cspace/slice.h"
 #include "kernel/polygon.h"
 #include "kernel/task.h"
+#include "tests/support/answers.h"
+#include "tests/support/contact_oracle.h"
+#include "tests/support/fixtures.h"
+#include "tests/support/rationals.h"
 
 namespace fineplan {
 namespace {
 
-namespace fs = std::filesystem;
+using namespace testing_support;
 
-// ---------------------------------------------------------------------------
-// The independent oracle.
-
-// p / q in lowest terms (mpq_class(p, q) is not canonicalized, and GMP's
-// arithmetic and comparisons require canonical operands).
-Rational frac(long p, long q) {
-  Rational r(p, q);
-  r.canonicalize();
-  return r;
-}
-
-struct Vec {
-  Rational x, y;
-};
-Vec operator+(const Vec& a, const Vec& b) {
-  return {a.x + b.x, a.y + b.y};
-}
-Vec operator-(const Vec& a, const Vec& b) {
-  return {a.x - b.x, a.y - b.y};
-}
-Vec scale(const Rational& k, const Vec& a) {
-  return {k * a.x, k * a.y};
-}
-Rational dot(const Vec& a, const Vec& b) {
-  return a.x * b.x + a.y * b.y;
-}
-Vec perp(const Vec& a) {
-  return {-a.y, a.x};
-}  // J a
-Vec vec(const Point2& p) {
-  return {p.x, p.y};
-}
-Point2 point(const Vec& v) {
-  return {v.x, v.y};
-}
-
-struct Rotation {
-  Rational c, s;
-  explicit Rotation(const Orientation& phi) {
-    const Integer& u = phi.u();
-    const Integer& w = phi.w();
-    const Rational n = Rational(u * u + w * w);
-    c = Rational(w * w - u * u) / n;
-    s = Rational(2 * u * w) / n;
-  }
-  Vec operator()(const Vec& b) const { return {c * b.x - s * b.y, s * b.x + c * b.y}; }
-};
-
-// Rank of rows in Q^3 by Gaussian elimination with exact rationals.
-int rank3(std::vector<std::array<Rational, 3>> m) {
-  int r = 0;
-  for (int col = 0; col < 3; ++col) {
-    int piv = -1;
-    for (int i = r; i < static_cast<int>(m.size()); ++i)
-      if (sgn(m[i][col]) != 0) {
-        piv = i;
-        break;
-      }
-    if (piv < 0) continue;
-    std::swap(m[r], m[piv]);
-    for (int i = 0; i < static_cast<int>(m.size()); ++i) {
-      if (i == r || sgn(m[i][col]) == 0) continue;
-      const Rational f = m[i][col] / m[r][col];
-      for (int k = 0; k < 3; ++k) m[i][k] -= f * m[r][k];
-    }
-    ++r;
-  }
-  return r;
-}
-
-// "vI/OBJ.eJ" or "eI/OBJ.vJ" (INTERFACE §2).
-std::string contact_name(char moving, std::size_t i, const std::string& object, char fixed,
-                         std::size_t j) {
-  std::ostringstream out;
-  out << moving << i << '/' << object << '.' << fixed << j;
-  return out.str();
-}
-
-struct OracleAnswer {
-  ConfigClass kind = ConfigClass::Free;
-  std::vector<std::string> contacts;  // sorted
-  int order = 0;
-  friend bool operator==(const OracleAnswer&, const OracleAnswer&) = default;
-};
-
-std::string describe(const OracleAnswer& a) {
-  std::ostringstream out;
-  out << to_string(a.kind) << " [";
-  for (std::size_t i = 0; i < a.contacts.size(); ++i) out << (i ? ", " : "") << a.contacts[i];
-  out << "] order " << a.order;
-  return out.str();
-}
-
-OracleAnswer oracle(const Task& task, const Rational& x, const Rational& y,
-                    const Orientation& phi) {
-  const Rotation R(phi);
-  const Vec p{x, y};
-  const Polygon& B = task.moving.vertices;
-  const std::size_t nb = B.size();
-  std::vector<Vec> rb(nb);  // R b
-  Polygon moved(nb);
-  for (std::size_t i = 0; i < nb; ++i) {
-    rb[i] = R(vec(B[i]));
-    moved[i] = point(p + rb[i]);
-  }
-  OracleAnswer out;
-  for (const StaticObject& obj : task.statics)
-    if (interiors_overlap(moved, obj.vertices)) {
-      out.kind = ConfigClass::Obstacle;
-      return out;
-    }
-  std::vector<std::pair<std::string, std::array<Rational, 3>>> found;
-  for (const StaticObject& obj : task.statics) {
-    const Polygon& A = obj.vertices;
-    const std::size_t na = A.size();
-    for (std::size_t i = 0; i < nb; ++i) {
-      for (std::size_t j = 0; j < na; ++j) {
-        const Point2 &a1 = A[j], &a2 = A[(j + 1) % na];
-        // Type 1: moved vertex i on the closed static edge j.
-        if (on_closed_segment(moved[i], a1, a2)) {
-          const Vec d = vec(a2) - vec(a1);
-          const Vec nu{d.y, -d.x};
-          found.push_back(
-              {contact_name('v', i, obj.name, 'e', j), {nu.x, nu.y, dot(nu, perp(rb[i]))}});
-        }
-        // Type 2: static vertex j on the closed moved edge i.
-        if (on_closed_segment(A[j], moved[i], moved[(i + 1) % nb])) {
-          const Vec g = vec(B[(i + 1) % nb]) - vec(B[i]);
-          const Vec rmu = R(Vec{g.y, -g.x});
-          found.push_back({contact_name('e', i, obj.name, 'v', j),
-                           {-rmu.x, -rmu.y, dot(perp(rmu), vec(A[j]) - p)}});
-        }
-      }
-    }
-  }
-  if (found.empty()) return out;
-  std::sort(found.begin(), found.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
-  out.kind = ConfigClass::Contact;
-  std::vector<std::array<Rational, 3>> rows;
-  for (const auto& [name, grad] : found) {
-    out.contacts.push_back(name);
-    rows.push_back(grad);
-  }
-  out.order = rank3(rows);
-  return out;
-}
-
-OracleAnswer library(const ContactModel& model, const Rational& x, const Rational& y,
-                     const Orientation& phi) {
-  const Classification c = classify<ExactPolicy>(model, x, y, phi);
-  OracleAnswer a{c.kind, {}, c.order};
-  for (int id : c.contacts) a.contacts.push_back(model.contacts()[id].name);
-  return a;
-}
-
-// ---------------------------------------------------------------------------
-// Fixtures and orientations.
-
-struct Fixture {
-  std::string name;
-  fs::path task;
-};
-std::ostream& operator<<(std::ostream& out, const Fixture& f) {
-  return out << f.name;
-}
-
-std::vector<Fixture> fixtures() {
-  std::vector<Fixture> out;
-  const fs::path dir = fs::path(FINEPLAN_TEST_DATA) / "corpus";
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string file = entry.path().filename().string();
-    if (entry.path().extension() != ".yaml" || file.find(".expect.") != std::string::npos) continue;
-    out.push_back({entry.path().stem().string(), entry.path()});
-  }
-  out.push_back({"block_corner", fs::path(FINEPLAN_EXAMPLES) / "block_corner.yaml"});
-  std::sort(out.begin(), out.end(),
-            [](const Fixture& a, const Fixture& b) { return a.name < b.name; });
-  return out;
-}
-
-std::optional<Rational> rational_sqrt(const Rational& q) {
-  if (sgn(q) < 0) return std::nullopt;
-  Rational c = q;
-  c.canonicalize();
-  if (!mpz_perfect_square_p(c.get_num_mpz_t()) || !mpz_perfect_square_p(c.get_den_mpz_t()))
-    return std::nullopt;
-  Integer n, d;
-  mpz_sqrt(n.get_mpz_t(), c.get_num_mpz_t());
-  mpz_sqrt(d.get_mpz_t(), c.get_den_mpz_t());
-  return Rational(n, d);
-}
-
-// The rational orientations at which a moving edge is parallel to a static
-// edge (flush contacts live there): R(theta) g parallel to +-d, t =
-// tan(theta/2) = (g x d) / (|g||d| + g . d), rational iff |g||d| is.
-std::vector<Orientation> flush_orientations(const Task& task) {
-  std::set<std::pair<int, Rational>> seen;  // (is_inf, t)
-  std::vector<Orientation> out;
-  auto add = [&](const Orientation& o) {
-    const std::pair<int, Rational> key{o.is_infinite(), o.is_infinite() ? Rational(0) : o.t()};
-    if (seen.insert(key).second) out.push_back(o);
-  };
-  const Polygon& B = task.moving.vertices;
-  for (std::size_t i = 0; i < B.size(); ++i) {
-    const Vec g = vec(B[(i + 1) % B.size()]) - vec(B[i]);
-    for (const StaticObject& obj : task.statics) {
-      const Polygon& A = obj.vertices;
-      for (std::size_t j = 0; j < A.size(); ++j) {
-        const Vec d = vec(A[(j + 1) % A.size()]) - vec(A[j]);
-        for (int sign : {1, -1}) {
-          const Vec dd = scale(Rational(sign), d);
-          auto len = rational_sqrt(dot(g, g) * dot(dd, dd));
-          if (!len) continue;
-          const Rational cross = g.x * dd.y - g.y * dd.x;
-          const Rational den = *len + dot(g, dd);
-          if (sgn(den) == 0)
-            add(Orientation::infinity());
-          else
-            add(Orientation::from_t(cross / den));
-        }
-      }
-    }
-  }
-  return out;
+// classify, in the oracle's terms.
+Answer library(const ContactModel& model, const Rational& x, const Rational& y,
+               const Orientation& phi) {
+  return answer(model, classify<ExactPolicy>(model, x, y, phi));
 }
 
 // ---------------------------------------------------------------------------
@@ -369,12 +144,6 @@ class Sampler {
   Rational xlo_, xhi_, ylo_, yhi_;
 };
 
-std::uint64_t seed_of(const std::string& name) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a: fixed per fixture, any platform
-  for (unsigned char ch : name) h = (h ^ ch) * 1099511628211ull;
-  return h;
-}
-
 // ---------------------------------------------------------------------------
 
 class ClassifyOracleTest : public ::testing::TestWithParam<Fixture> {};
@@ -420,8 +189,8 @@ TEST_P(ClassifyOracleTest, TenThousandConfigurationsAgree) {
   int mismatches = 0;
   std::map<std::string, int> seen;  // class/order histogram
   for (const auto& c : configs) {
-    const OracleAnswer want = oracle(task, c.x, c.y, c.phi);
-    const OracleAnswer got = library(model, c.x, c.y, c.phi);
+    const Answer want = oracle(task, {c.x, c.y}, c.phi);
+    const Answer got = library(model, c.x, c.y, c.phi);
     ++seen[want.kind == ConfigClass::Contact ? "contact/order " + std::to_string(want.order)
                                              : to_string(want.kind)];
     if (got == want) continue;
@@ -445,45 +214,25 @@ TEST_P(ClassifyOracleTest, TenThousandConfigurationsAgree) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, ClassifyOracleTest, ::testing::ValuesIn(fixtures()),
-                         [](const ::testing::TestParamInfo<Fixture>& info) {
-                           return info.param.name;
-                         });
+                         ParamName());
 
 // The oracle itself against the hand-derived corpus expectations (every
 // probe at a rational orientation), so that oracle and library are each
 // checked against a third, independent source.
 TEST(ClassifyOracle, AgreesWithHandDerivedCorpus) {
-  const fs::path dir = fs::path(FINEPLAN_TEST_DATA) / "corpus";
   int checked = 0;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string file = entry.path().filename().string();
-    const std::string suffix = ".expect.yaml";
-    if (file.size() <= suffix.size() || file.substr(file.size() - suffix.size()) != suffix)
-      continue;
-    const YAML::Node expect = YAML::LoadFile(entry.path().string());
-    const std::string name = file.substr(0, file.size() - suffix.size());
-    fs::path task_file = dir / (name + ".yaml");
-    if (expect["task"]) {
-      const std::string t = expect["task"].as<std::string>();
-      task_file =
-          t.rfind("examples/", 0) == 0 ? fs::path(FINEPLAN_EXAMPLES) / t.substr(9) : dir / t;
-    }
-    const Task task = load_task(task_file.string());
+  for (const CorpusCase& c : corpus_cases()) {
+    const std::string file = c.expect.filename().string();
+    const YAML::Node expect = YAML::LoadFile(c.expect.string());
+    const Task task = load_task(c.task.string());
     for (const auto& probe : expect["probes"]) {
       const YAML::Node conf = probe["configuration"];
       if (conf[2].IsMap()) continue;  // irrational: corpus_test's classify_at_root
       const auto phi = parse_orientation(conf[2].Scalar());
       const auto x = parse_rational(conf[0].Scalar()), y = parse_rational(conf[1].Scalar());
       ASSERT_TRUE(phi && x && y) << file << " line " << probe.Mark().line + 1;
-      OracleAnswer want;
-      const std::string kind = probe["class"].as<std::string>();
-      want.kind = kind == "free"      ? ConfigClass::Free
-                  : kind == "contact" ? ConfigClass::Contact
-                                      : ConfigClass::Obstacle;
-      if (probe["contacts"])
-        for (const auto& n : probe["contacts"]) want.contacts.push_back(n.as<std::string>());
-      if (probe["order"]) want.order = probe["order"].as<int>();
-      const OracleAnswer got = oracle(task, *x, *y, *phi);
+      const Answer want = expected_answer(probe);
+      const Answer got = oracle(task, {*x, *y}, *phi);
       EXPECT_EQ(got, want) << file << " line " << probe.Mark().line + 1 << "\n  expected "
                            << describe(want) << "\n  oracle   " << describe(got);
       ++checked;

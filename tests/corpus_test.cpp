@@ -27,54 +27,15 @@
 #include "cspace/slice.h"
 #include "kernel/algebraic.h"
 #include "kernel/task.h"
+#include "tests/support/answers.h"
+#include "tests/support/fixtures.h"
 
 namespace fineplan {
 namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kCorpus = fs::path(FINEPLAN_TEST_DATA) / "corpus";
-const std::string kExpectSuffix = ".expect.yaml";
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-struct CorpusCase {
-  std::string name;
-  fs::path expect, task;
-};
-
-std::ostream& operator<<(std::ostream& out, const CorpusCase& c) {
-  return out << c.name;
-}
-
-// `task:` in an expectation file: "examples/NAME" is resolved in the
-// project's examples folder, anything else relative to the corpus folder.
-fs::path task_path(const std::string& name, const YAML::Node& expect) {
-  if (!expect["task"]) return kCorpus / (name + ".yaml");
-  const std::string t = expect["task"].as<std::string>();
-  const std::string examples = "examples/";
-  if (t.rfind(examples, 0) == 0) return fs::path(FINEPLAN_EXAMPLES) / t.substr(examples.size());
-  return kCorpus / t;
-}
-
-std::vector<CorpusCase> corpus_cases() {
-  std::vector<CorpusCase> cases;
-  for (const auto& entry : fs::directory_iterator(kCorpus)) {
-    const std::string file = entry.path().filename().string();
-    if (!ends_with(file, kExpectSuffix)) continue;
-    CorpusCase c;
-    c.name = file.substr(0, file.size() - kExpectSuffix.size());
-    c.expect = entry.path();
-    c.task = task_path(c.name, YAML::LoadFile(c.expect.string()));
-    cases.push_back(c);
-  }
-  std::sort(cases.begin(), cases.end(),
-            [](const CorpusCase& a, const CorpusCase& b) { return a.name < b.name; });
-  return cases;
-}
+using namespace testing_support;
 
 Rational number(const YAML::Node& node) {
   auto q = parse_rational(node.Scalar());
@@ -112,34 +73,6 @@ ProbeOrientation orientation(const YAML::Node& node) {
   return o;
 }
 
-ConfigClass config_class(const std::string& s) {
-  if (s == "free") return ConfigClass::Free;
-  if (s == "contact") return ConfigClass::Contact;
-  if (s == "obstacle") return ConfigClass::Obstacle;
-  throw std::runtime_error("unknown class: " + s);
-}
-
-struct Answer {
-  ConfigClass kind = ConfigClass::Free;
-  std::vector<std::string> contacts;
-  int order = 0;
-  friend bool operator==(const Answer&, const Answer&) = default;
-};
-
-std::string describe(const Answer& a) {
-  std::ostringstream out;
-  out << to_string(a.kind) << " [";
-  for (std::size_t i = 0; i < a.contacts.size(); ++i) out << (i ? ", " : "") << a.contacts[i];
-  out << "] order " << a.order;
-  return out.str();
-}
-
-Answer answer(const ContactModel& model, const Classification& c) {
-  Answer a{c.kind, {}, c.order};
-  for (int id : c.contacts) a.contacts.push_back(model.contacts()[id].name);
-  return a;
-}
-
 struct Probe {
   int line = 0;
   Rational x, y;
@@ -162,10 +95,7 @@ Probe probe(const YAML::Node& node) {
   p.x = number(conf[0]);
   p.y = number(conf[1]);
   p.phi = orientation(conf[2]);
-  p.expected.kind = config_class(node["class"].as<std::string>());
-  if (node["contacts"])
-    for (const auto& n : node["contacts"]) p.expected.contacts.push_back(n.as<std::string>());
-  if (node["order"]) p.expected.order = node["order"].as<int>();
+  p.expected = expected_answer(node);
   return p;
 }
 
@@ -287,13 +217,9 @@ TEST_P(CorpusSliceTest, SliceExpectations) {
   }
 }
 
-std::string case_name(const ::testing::TestParamInfo<CorpusCase>& info) {
-  return info.param.name;
-}
-
-INSTANTIATE_TEST_SUITE_P(Corpus, CorpusTest, ::testing::ValuesIn(corpus_cases()), case_name);
+INSTANTIATE_TEST_SUITE_P(Corpus, CorpusTest, ::testing::ValuesIn(corpus_cases()), ParamName());
 INSTANTIATE_TEST_SUITE_P(Corpus, CorpusSliceTest, ::testing::ValuesIn(cases_with_slices()),
-                         case_name);
+                         ParamName());
 
 // Every task file of the corpus has its expectations, loads, and every
 // required case is present.

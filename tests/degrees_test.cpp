@@ -6,33 +6,31 @@
 #include <random>
 
 #include "kernel/orientation.h"
+#include "tests/support/mpfr_helpers.h"
+#include "tests/support/rationals.h"
 
 namespace fineplan {
 namespace {
 
-Rational q(const char* s) {
-  return *parse_rational(s);
-}
-
-Rational pow10_inv(int k) {
-  Integer p;
-  mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(k));
-  return Rational(Integer(1), p);
-}
+using namespace testing_support;
 
 constexpr mpfr_prec_t kCheck = 3000;
-struct Big {
-  mpfr_t v;
-  Big() { mpfr_init2(v, kCheck); }
-  ~Big() { mpfr_clear(v); }
-  Big(const Big&) = delete;
-  Big& operator=(const Big&) = delete;
-};
+using Big = BigFloat<kCheck>;
 
-Rational to_q(mpfr_srcptr f) {
-  Rational r;
-  mpfr_get_q(r.get_mpq_t(), f);
+// A random fraction (rng() % num_mod - num_offset) / (rng() % den_mod + 1).
+Rational random_fraction(std::mt19937_64& rng, unsigned long num_mod, long num_offset,
+                         unsigned long den_mod) {
+  Rational r(Integer(static_cast<long>(rng() % num_mod) - num_offset),
+             Integer(static_cast<long>(rng() % den_mod + 1)));
+  r.canonicalize();
   return r;
+}
+
+// phi + 360 k in (-180, 180].
+Rational reduce_independently(Rational phi) {
+  while (phi > 180) phi -= 360;
+  while (phi <= -180) phi += 360;
+  return phi;
 }
 
 // tan(phi/2), phi in degrees, at 3000 bits: [lo, hi] certified by rounding
@@ -87,9 +85,7 @@ std::pair<Rational, Rational> farey_neighbours(const Rational& t) {
 void check_from_degrees(const Rational& degrees) {
   Orientation o = Orientation::from_degrees(degrees);
   // Reduce independently: phi = degrees + 360 k in (-180, 180].
-  Rational phi = degrees;
-  while (phi > 180) phi -= 360;
-  while (phi <= -180) phi += 360;
+  const Rational phi = reduce_independently(degrees);
   ASSERT_FALSE(o.is_infinite()) << to_string(degrees);
   auto [lo, hi] = tan_half_reference(phi);
   Rational t = o.t();
@@ -144,12 +140,8 @@ TEST(DegreesTest, FractionalAndLargeDegrees) {
 TEST(DegreesTest, RandomDegreesCheckedAtHighPrecision) {
   std::mt19937_64 rng(20240611);
   for (int i = 0; i < 200; ++i) {
-    Rational d(Integer(static_cast<long>(rng() % 7200001) - 3600000),
-               Integer(static_cast<long>(rng() % 9999 + 1)));
-    d.canonicalize();
-    Rational phi = d;
-    while (phi > 180) phi -= 360;
-    while (phi <= -180) phi += 360;
+    const Rational d = random_fraction(rng, 7200001, 3600000, 9999);
+    const Rational phi = reduce_independently(d);
     if (phi == 180 || phi == 0 || phi == 90 || phi == -90) continue;
     check_from_degrees(d);
   }
@@ -199,9 +191,7 @@ void check_decimal(const Orientation& o, int digits) {
 TEST(DegreesTest, DecimalTruncationCertified) {
   std::mt19937_64 rng(77);
   for (int i = 0; i < 100; ++i) {
-    Rational t(Integer(static_cast<long>(rng() % 2000001) - 1000000),
-               Integer(static_cast<long>(rng() % 100000 + 1)));
-    t.canonicalize();
+    const Rational t = random_fraction(rng, 2000001, 1000000, 100000);
     if (t == 0 || t == 1 || t == -1) continue;
     for (int digits : {5, 32, 60}) check_decimal(Orientation::from_t(t), digits);
   }

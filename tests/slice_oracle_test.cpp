@@ -71,186 +71,31 @@
 #include "cspace/slice.h"
 #include "kernel/polygon.h"
 #include "kernel/task.h"
+#include "tests/support/answers.h"
+#include "tests/support/contact_oracle.h"
+#include "tests/support/fixtures.h"
+#include "tests/support/rationals.h"
 
 namespace fineplan {
 namespace {
 
 namespace fs = std::filesystem;
 
-// ---------------------------------------------------------------------------
-// Plane vectors and the independent contact oracle (as in
+using namespace testing_support;
+
+// The oracle of tests/support/contact_oracle.h (as in
 // classify_oracle_test.cpp: plane geometry only, no cspace code).
 
-// p / q in lowest terms (mpq_class(p, q) is not canonicalized, and GMP's
-// arithmetic and comparisons require canonical operands).
-Rational frac(long p, long q) {
-  Rational r(p, q);
-  r.canonicalize();
-  return r;
-}
-
-struct Vec {
-  Rational x, y;
-  friend bool operator==(const Vec& a, const Vec& b) { return a.x == b.x && a.y == b.y; }
-};
-Vec operator+(const Vec& a, const Vec& b) {
-  return {a.x + b.x, a.y + b.y};
-}
-Vec operator-(const Vec& a, const Vec& b) {
-  return {a.x - b.x, a.y - b.y};
-}
-Vec scale(const Rational& k, const Vec& a) {
-  return {k * a.x, k * a.y};
-}
-Rational dot(const Vec& a, const Vec& b) {
-  return a.x * b.x + a.y * b.y;
-}
-Rational cross(const Vec& a, const Vec& b) {
-  return a.x * b.y - a.y * b.x;
-}
-Vec perp(const Vec& a) {
-  return {-a.y, a.x};
-}
-Vec vec(const Point2& p) {
-  return {p.x, p.y};
-}
-Point2 point(const Vec& v) {
-  return {v.x, v.y};
-}
-bool vec_less(const Vec& a, const Vec& b) {
-  return a.x < b.x || (a.x == b.x && a.y < b.y);
-}
-
-std::string str(const Vec& v) {
-  std::ostringstream out;
-  out << '(' << to_string(v.x) << ", " << to_string(v.y) << ')';
-  return out.str();
-}
-
-struct Rotation {
-  Rational c, s;
-  explicit Rotation(const Orientation& phi) {
-    const Integer& u = phi.u();
-    const Integer& w = phi.w();
-    const Rational n = Rational(u * u + w * w);
-    c = Rational(w * w - u * u) / n;
-    s = Rational(2 * u * w) / n;
-  }
-  Vec operator()(const Vec& b) const { return {c * b.x - s * b.y, s * b.x + c * b.y}; }
-};
-
-// "vI/OBJ.eJ" or "eI/OBJ.vJ" (INTERFACE §2).
-std::string contact_name(char moving, std::size_t i, const std::string& object, char fixed,
-                         std::size_t j) {
-  std::ostringstream out;
-  out << moving << i << '/' << object << '.' << fixed << j;
-  return out.str();
-}
-
-struct OracleAnswer {
-  ConfigClass kind = ConfigClass::Free;
-  std::vector<std::string> contacts;  // sorted
-};
-
-std::string describe(const OracleAnswer& a) {
-  std::ostringstream out;
-  out << to_string(a.kind) << " [";
-  for (std::size_t i = 0; i < a.contacts.size(); ++i) out << (i ? ", " : "") << a.contacts[i];
-  out << "]";
-  return out.str();
-}
-
-OracleAnswer oracle(const Task& task, const Vec& p, const Orientation& phi) {
-  const Rotation R(phi);
-  const Polygon& B = task.moving.vertices;
-  const std::size_t nb = B.size();
-  Polygon moved(nb);
-  for (std::size_t i = 0; i < nb; ++i) moved[i] = point(p + R(vec(B[i])));
-  OracleAnswer out;
-  for (const StaticObject& obj : task.statics)
-    if (interiors_overlap(moved, obj.vertices)) {
-      out.kind = ConfigClass::Obstacle;
-      return out;
-    }
-  for (const StaticObject& obj : task.statics) {
-    const Polygon& A = obj.vertices;
-    const std::size_t na = A.size();
-    for (std::size_t i = 0; i < nb; ++i)
-      for (std::size_t j = 0; j < na; ++j) {
-        if (on_closed_segment(moved[i], A[j], A[(j + 1) % na]))
-          out.contacts.push_back(contact_name('v', i, obj.name, 'e', j));
-        if (on_closed_segment(A[j], moved[i], moved[(i + 1) % nb]))
-          out.contacts.push_back(contact_name('e', i, obj.name, 'v', j));
-      }
-  }
-  std::sort(out.contacts.begin(), out.contacts.end());
-  if (!out.contacts.empty()) out.kind = ConfigClass::Contact;
-  return out;
-}
-
-// ---------------------------------------------------------------------------
-// Fixtures and orientations.
-
-struct Fixture {
-  std::string name;
-  fs::path task;
-};
-std::ostream& operator<<(std::ostream& out, const Fixture& f) {
-  return out << f.name;
-}
-
-std::vector<Fixture> fixtures() {
-  std::vector<Fixture> out;
-  const fs::path dir = fs::path(FINEPLAN_TEST_DATA) / "corpus";
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string file = entry.path().filename().string();
-    if (entry.path().extension() != ".yaml" || file.find(".expect.") != std::string::npos) continue;
-    out.push_back({entry.path().stem().string(), entry.path()});
-  }
-  out.push_back({"block_corner", fs::path(FINEPLAN_EXAMPLES) / "block_corner.yaml"});
-  std::sort(out.begin(), out.end(),
-            [](const Fixture& a, const Fixture& b) { return a.name < b.name; });
-  return out;
-}
-
-std::optional<Rational> rational_sqrt(const Rational& q) {
-  Rational c = q;
-  c.canonicalize();
-  if (sgn(c) < 0 || !mpz_perfect_square_p(c.get_num_mpz_t()) ||
-      !mpz_perfect_square_p(c.get_den_mpz_t()))
-    return std::nullopt;
-  Integer n, d;
-  mpz_sqrt(n.get_mpz_t(), c.get_num_mpz_t());
-  mpz_sqrt(d.get_mpz_t(), c.get_den_mpz_t());
-  return Rational(n, d);
-}
-
 // t = 0, t = inf, every rational orientation at which a moving edge is
-// parallel to a static edge (R g parallel to +-d: t = (g x d)/(|g||d| + g.d)),
-// and three random rationals (fixed seed per fixture).
+// parallel to a static edge, and three random rationals (fixed seed per
+// fixture).
 std::vector<Orientation> orientations(const Fixture& f, const Task& task) {
   std::vector<Orientation> out{Orientation(), Orientation::infinity()};
   auto add = [&](const Orientation& o) {
     if (std::find(out.begin(), out.end(), o) == out.end()) out.push_back(o);
   };
-  const Polygon& B = task.moving.vertices;
-  for (std::size_t i = 0; i < B.size(); ++i) {
-    const Vec g = vec(B[(i + 1) % B.size()]) - vec(B[i]);
-    for (const StaticObject& obj : task.statics)
-      for (std::size_t j = 0; j < obj.vertices.size(); ++j) {
-        const Vec d0 = vec(obj.vertices[(j + 1) % obj.vertices.size()]) - vec(obj.vertices[j]);
-        for (int sign : {1, -1}) {
-          const Vec d = scale(Rational(sign), d0);
-          auto len = rational_sqrt(dot(g, g) * dot(d, d));
-          if (!len) continue;
-          const Rational den = *len + dot(g, d);
-          add(sgn(den) == 0 ? Orientation::infinity() : Orientation::from_t(cross(g, d) / den));
-        }
-      }
-  }
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char ch : f.name) h = (h ^ ch) * 1099511628211ull;
-  std::mt19937_64 rng(h);
+  for (const Orientation& o : flush_orientations(task)) add(o);
+  std::mt19937_64 rng(seed_of(f.name));
   for (int k = 0; k < 3; ++k) {
     const int q = std::uniform_int_distribution<int>(2, 9)(rng);
     const int p = std::uniform_int_distribution<int>(-3 * q, 3 * q)(rng);
@@ -579,19 +424,20 @@ void check_slice(const Task& task, const Orientation& phi, const CObstacle& cob,
   for (std::size_t i = 0; i < verts.size(); ++i) {
     const Vec& v = verts[i];
     if (!cob.in_closure(v)) ck.fail("(c) slice vertex ", str(v), " is outside the C-obstacle");
-    const OracleAnswer o = oracle(task, v, phi);
+    const Answer o = oracle(task, v, phi);
     const auto want = ck.names(slice.vertices[i].contacts);
     if (o.kind != ConfigClass::Contact || o.contacts != want)
-      ck.fail("(d) vertex ", str(v), ": slice ", describe({ConfigClass::Contact, want}),
-              ", oracle ", describe(o));
+      ck.fail("(d) vertex ", str(v), ": slice ", describe_contacts({ConfigClass::Contact, want}),
+              ", oracle ", describe_contacts(o));
   }
   for (const E& e : edges)
     for (const Rational& k : {Rational(1, 4), Rational(1, 2), Rational(3, 4)}) {
       const Vec x = at(e.a, e.b, k);
-      const OracleAnswer o = oracle(task, x, phi);
+      const Answer o = oracle(task, x, phi);
       if (o.kind != ConfigClass::Contact || o.contacts != e.contacts)
         ck.fail("(d) edge ", str(e.a), "-", str(e.b), " at ", str(x), ": slice ",
-                describe({ConfigClass::Contact, e.contacts}), ", oracle ", describe(o));
+                describe_contacts({ConfigClass::Contact, e.contacts}), ", oracle ",
+                describe_contacts(o));
     }
 
   // (e) planar graph of maximal segments.
@@ -646,7 +492,7 @@ void check_slice(const Task& task, const Orientation& phi, const CObstacle& cob,
             const Vec a1 = vec(A[j]), a2 = vec(A[(j + 1) % A.size()]);
             const Vec b1 = R(vec(B[i])), b2 = R(vec(B[(i + 1) % B.size()]));
             for (const Vec& p : {a1 + scale(k, a2 - a1) - b1, a1 - b1 - scale(k, b2 - b1)}) {
-              const OracleAnswer o = oracle(task, p, phi);
+              const Answer o = oracle(task, p, phi);
               if (o.kind != ConfigClass::Contact) continue;
               std::optional<std::vector<std::string>> on;
               for (std::size_t m = 0; m < verts.size() && !on; ++m)
@@ -658,11 +504,12 @@ void check_slice(const Task& task, const Orientation& phi, const CObstacle& cob,
                 if (0 < s && s < 1) on = e.contacts;
               }
               if (!on)
-                ck.fail("(f) contact configuration ", str(p), " ", describe(o),
+                ck.fail("(f) contact configuration ", str(p), " ", describe_contacts(o),
                         " is not on the slice");
               else if (*on != o.contacts)
-                ck.fail("(f) at ", str(p), ": slice ", describe({ConfigClass::Contact, *on}),
-                        ", oracle ", describe(o));
+                ck.fail("(f) at ", str(p), ": slice ",
+                        describe_contacts({ConfigClass::Contact, *on}), ", oracle ",
+                        describe_contacts(o));
             }
           }
     }
@@ -703,10 +550,7 @@ TEST_P(SliceOracleTest, SlicesMatchTheMinkowskiSum) {
   RecordProperty("failures", total_failures);
 }
 
-INSTANTIATE_TEST_SUITE_P(Fixtures, SliceOracleTest, ::testing::ValuesIn(fixtures()),
-                         [](const ::testing::TestParamInfo<Fixture>& info) {
-                           return info.param.name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Fixtures, SliceOracleTest, ::testing::ValuesIn(fixtures()), ParamName());
 
 // The construction itself on known sums: a unit square plus a unit square is
 // the 2 x 2 square; the pocket at phi = 0 has one hole, [2,4] x [2,4].

@@ -7,11 +7,13 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "kernel/task.h"
+#include "tests/support/fixtures.h"
 
 namespace fineplan {
 namespace {
@@ -48,6 +50,11 @@ struct RefusalCase {
   int line = 0, column = 0;
   std::string key;
 };
+
+// gtest prints a case by its file name (found by ADL).
+void PrintTo(const RefusalCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 std::vector<RefusalCase> refusal_cases() {
   std::vector<RefusalCase> cases;
@@ -104,9 +111,7 @@ TEST_P(Refusal, NamesFileLineColumnKeyAndFix) {
 }
 
 INSTANTIATE_TEST_SUITE_P(DataFiles, Refusal, ::testing::ValuesIn(refusal_cases()),
-                         [](const ::testing::TestParamInfo<RefusalCase>& info) {
-                           return info.param.name;
-                         });
+                         testing_support::ParamName());
 
 TEST(RefusalDataFiles, AreAllFound) {
   EXPECT_GE(refusal_cases().size(), 70u);

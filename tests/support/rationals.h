@@ -1,0 +1,28 @@
+// Small exact-rational helpers shared by the test files (header-only).
+#pragma once
+
+#include "kernel/rational.h"
+
+namespace fineplan::testing_support {
+
+// A rational in task-file syntax ("1/3", "143.3", "1e-20"); the text must parse.
+inline Rational q(const char* s) {
+  return *parse_rational(s);
+}
+
+// n / d in lowest terms (mpq_class(n, d) is not canonicalized, and GMP's
+// arithmetic and comparisons require canonical operands).
+inline Rational frac(long n, long d) {
+  Rational r{Integer(n), Integer(d)};
+  r.canonicalize();
+  return r;
+}
+
+// 10^-k.
+inline Rational pow10_inv(int k) {
+  Integer p;
+  mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(k));
+  return Rational(Integer(1), p);
+}
+
+}  // namespace fineplan::testing_support
