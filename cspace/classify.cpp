@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "kernel/algebraic.h"
+#include "kernel/root_number.h"
 
 namespace fineplan {
 
@@ -178,77 +179,63 @@ class FloatOracle {
   double x_, y_, c_, s_;
 };
 
-// Signs at an algebraic orientation: with t = tan(phi/2) and rational (x, y),
-// (1 + t^2) f = A (1 + t^2) + B (1 - t^2) + 2 C t, where A, B, C are the
-// constant, cos and sin parts of f at p; its sign is that of a quadratic in t
-// at the root, decided exactly (kernel/algebraic.h). The gradient rows are
-// (1 + t^2) times (df/dx, df/dy, df/dphi), each a quadratic in t, and the rank
-// is the size of the largest minor that does not vanish at the root.
+// Signs at an algebraic orientation t* = tan(phi/2), with (x, y) rational or
+// in Q(t*): every value is a number of Q(t*) (kernel/root_number.h) and its
+// sign the exact sign of a polynomial at t*. cos = (1 - t^2)/(1 + t^2) and
+// sin = 2t/(1 + t^2); the rank is Gaussian elimination over Q(t*).
 class RootOracle {
  public:
-  using Poly = std::vector<Rational>;
-  RootOracle(const Rational& x, const Rational& y, const AlgebraicReal& t) : x_(x), y_(y), t_(t) {}
+  using Row = std::array<RootNumber, 3>;
+  RootOracle(RootNumber x, RootNumber y, const std::shared_ptr<const AlgebraicReal>& t)
+      : x_(std::move(x)), y_(std::move(y)) {
+    RootNumber tt =
+        t->rational_value() ? RootNumber(*t->rational_value()) : RootNumber::generator(t);
+    c_ = (1 - tt * tt) / (1 + tt * tt);
+    s_ = 2 * tt / (1 + tt * tt);
+  }
 
   int sign(const CForm& f, const Rational* k = nullptr) const {
-    auto [A, B, C] = parts(f.exact);
-    Rational kk = k ? *k : Rational(0);
-    return t_.sign_at(Poly{A + B - kk, 2 * C, A - B - kk});
+    RootNumber v = value(f.exact, false);
+    if (k) v -= *k;
+    return v.sign();
   }
-
-  std::array<Poly, 3> gradient(const CForm& f) const {
+  Row gradient(const CForm& f) const {
     const auto& e = f.exact;
-    auto [A, B, C] = parts(e);
-    return {Poly{e.ax[0] + e.ax[1], 2 * e.ax[2], e.ax[0] - e.ax[1]},
-            Poly{e.ay[0] + e.ay[1], 2 * e.ay[2], e.ay[0] - e.ay[1]}, Poly{C, -2 * B, -C}};
+    return {lift(e.ax[0]) + c_ * e.ax[1] + s_ * e.ax[2],
+            lift(e.ay[0]) + c_ * e.ay[1] + s_ * e.ay[2], value(e, true)};
   }
-
-  int rank(const std::vector<std::array<Poly, 3>>& rows) const {
-    const int n = static_cast<int>(rows.size());
-    auto nonzero = [&](const Poly& p) { return t_.sign_at(p) != 0; };
-    for (int i = 0; i < n; ++i)
-      for (int j = i + 1; j < n; ++j)
-        for (int k = j + 1; k < n; ++k) {
-          const auto &a = rows[i], &b = rows[j], &c = rows[k];
-          Poly det = sub(add(mul(a[0], sub(mul(b[1], c[2]), mul(b[2], c[1]))),
-                             mul(a[2], sub(mul(b[0], c[1]), mul(b[1], c[0])))),
-                         mul(a[1], sub(mul(b[0], c[2]), mul(b[2], c[0]))));
-          if (nonzero(det)) return 3;
+  int rank(std::vector<Row> rows) const {
+    int rank = 0;
+    for (int col = 0; col < 3 && rank < static_cast<int>(rows.size()); ++col) {
+      int pivot = -1;
+      for (int r = rank; r < static_cast<int>(rows.size()); ++r)
+        if (rows[r][col].sign() != 0) {
+          pivot = r;
+          break;
         }
-    for (int i = 0; i < n; ++i)
-      for (int j = i + 1; j < n; ++j)
-        for (int c1 = 0; c1 < 3; ++c1)
-          for (int c2 = c1 + 1; c2 < 3; ++c2)
-            if (nonzero(sub(mul(rows[i][c1], rows[j][c2]), mul(rows[i][c2], rows[j][c1]))))
-              return 2;
-    for (const auto& r : rows)
-      for (const Poly& p : r)
-        if (nonzero(p)) return 1;
-    return 0;
+      if (pivot < 0) continue;
+      std::swap(rows[rank], rows[pivot]);
+      for (int r = rank + 1; r < static_cast<int>(rows.size()); ++r) {
+        if (rows[r][col].sign() == 0) continue;
+        RootNumber f = rows[r][col] / rows[rank][col];
+        for (int c = col; c < 3; ++c) rows[r][c] -= f * rows[rank][c];
+      }
+      ++rank;
+    }
+    return rank;
   }
 
  private:
-  std::array<Rational, 3> parts(const TrigAffine<Rational>& f) const {
-    return {f.ax[0] * x_ + f.ay[0] * y_ + f.b[0], f.ax[1] * x_ + f.ay[1] * y_ + f.b[1],
-            f.ax[2] * x_ + f.ay[2] * y_ + f.b[2]};
+  static RootNumber lift(const Rational& q) { return RootNumber(q); }
+  // f, or d f / d phi, at (x, y, t*).
+  RootNumber value(const TrigAffine<Rational>& f, bool derivative) const {
+    RootNumber c = derivative ? -s_ : c_, s = derivative ? c_ : s_;
+    RootNumber ax = (derivative ? RootNumber(0) : lift(f.ax[0])) + c * f.ax[1] + s * f.ax[2];
+    RootNumber ay = (derivative ? RootNumber(0) : lift(f.ay[0])) + c * f.ay[1] + s * f.ay[2];
+    RootNumber b = (derivative ? RootNumber(0) : lift(f.b[0])) + c * f.b[1] + s * f.b[2];
+    return ax * x_ + ay * y_ + b;
   }
-  static Poly mul(const Poly& a, const Poly& b) {
-    Poly r(a.size() + b.size() - 1);
-    for (std::size_t i = 0; i < a.size(); ++i)
-      for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
-    return r;
-  }
-  static Poly add(Poly a, const Poly& b) {
-    if (a.size() < b.size()) a.resize(b.size());
-    for (std::size_t i = 0; i < b.size(); ++i) a[i] += b[i];
-    return a;
-  }
-  static Poly sub(Poly a, const Poly& b) {
-    if (a.size() < b.size()) a.resize(b.size());
-    for (std::size_t i = 0; i < b.size(); ++i) a[i] -= b[i];
-    return a;
-  }
-  Rational x_, y_;
-  const AlgebraicReal& t_;
+  RootNumber x_, y_, c_, s_;
 };
 
 }  // namespace
@@ -315,6 +302,13 @@ Classification classify<FloatPolicy>(const ContactModel& model, const Rational& 
 
 Classification classify_at_root(const ContactModel& model, const Rational& x, const Rational& y,
                                 const AlgebraicReal& t) {
+  auto root = std::make_shared<const AlgebraicReal>(t);
+  RootOracle oracle(x, y, root);
+  return classify_with(model, oracle);
+}
+
+Classification classify_at_root(const ContactModel& model, const RootNumber& x, const RootNumber& y,
+                                const std::shared_ptr<const AlgebraicReal>& t) {
   RootOracle oracle(x, y, t);
   return classify_with(model, oracle);
 }

@@ -2,6 +2,7 @@
 // C-surface functions of the basic contacts and of the convex piece pairs.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "cspace/contact_model.h"
@@ -10,6 +11,7 @@
 namespace fineplan {
 
 class AlgebraicReal;
+class RootNumber;
 
 enum class ConfigClass { Free, Contact, Obstacle };
 const char* to_string(ConfigClass c);
@@ -31,6 +33,9 @@ Classification classify(const ContactModel& model, const Rational& x, const Rati
 // every sign is the exact sign of a polynomial in t at the root.
 Classification classify_at_root(const ContactModel& model, const Rational& x, const Rational& y,
                                 const AlgebraicReal& t);
+// The same with (x, y) in Q(t*) (e.g. a vertex of an event slice).
+Classification classify_at_root(const ContactModel& model, const RootNumber& x, const RootNumber& y,
+                                const std::shared_ptr<const AlgebraicReal>& t);
 
 // Rank of a set of vectors in Q^3 (exact Gaussian elimination).
 int exact_rank(std::vector<std::array<Rational, 3>> rows);

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "kernel/rational.h"
+#include "kernel/root_number.h"
 
 namespace fineplan {
 
@@ -15,6 +16,7 @@ struct ExactPolicy {
   using FT = Rational;
   static constexpr const char* name = "exact";
   static constexpr bool exact = true;
+  static constexpr bool filtered = true;  // interval / semi-static filters first
   static int sign(const Rational& v) { return sgn(v); }
   static int compare(const Rational& a, const Rational& b) { return cmp(a, b); }
   static Rational from_rational(const Rational& q) { return q; }
@@ -26,6 +28,7 @@ struct FloatPolicy {
   using FT = double;
   static constexpr const char* name = "float";
   static constexpr bool exact = false;
+  static constexpr bool filtered = false;
   // Values within eps of zero count as zero: an absolute tolerance on
   // quantities of the task's scale (millimetres, and their products).
   static constexpr double eps = 1e-9;
@@ -34,6 +37,19 @@ struct FloatPolicy {
   static double from_rational(const Rational& q) { return q.get_d(); }
   static Rational to_rational(double v) { return Rational(v); }
   static double to_double(double v) { return v; }
+};
+
+// Exact arithmetic in Q(t*) for a slice at an irrational critical orientation
+// t* (an event slice, DESIGN §4): every sign is that of a polynomial at t*.
+struct RootPolicy {
+  using FT = RootNumber;
+  static constexpr const char* name = "exact";
+  static constexpr bool exact = true;
+  static constexpr bool filtered = false;
+  static int sign(const RootNumber& v) { return v.sign(); }
+  static int compare(const RootNumber& a, const RootNumber& b) { return (a - b).sign(); }
+  static RootNumber from_rational(const Rational& q) { return RootNumber(q); }
+  static double to_double(const RootNumber& v) { return v.approx(); }
 };
 
 }  // namespace fineplan

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <type_traits>
 
 #include "kernel/filter.h"
 
@@ -52,7 +53,7 @@ struct FLine {
   Line<Interval> approx;  // unused by the float policy
   static FLine make(Line<FTof<P>> l) {
     FLine f{std::move(l), {}};
-    if constexpr (P::exact)
+    if constexpr (P::filtered)
       f.approx = {to_interval(f.line.a), to_interval(f.line.b), to_interval(f.line.c)};
     return f;
   }
@@ -64,13 +65,13 @@ struct FPoint {
   Pt<FTof<P>> p;
   Pt<Interval> approx;
   explicit FPoint(Pt<FTof<P>> q) : p(std::move(q)) {
-    if constexpr (P::exact) approx = {to_interval(p.x), to_interval(p.y)};
+    if constexpr (P::filtered) approx = {to_interval(p.x), to_interval(p.y)};
   }
 };
 
 template <class P>
 int sign_at(const FLine<P>& l, const FPoint<P>& q) {
-  if constexpr (P::exact) {
+  if constexpr (P::filtered) {
     if (auto s = certain_sign(l.approx.at(q.approx.x, q.approx.y))) {
       ++filter_counters().filter_success;
       return *s;
@@ -96,7 +97,7 @@ Box box_of(const Pt<FTof<P>>& a, const Pt<FTof<P>>& b) {
   double ax = P::to_double(a.x), ay = P::to_double(a.y), bx = P::to_double(b.x),
          by = P::to_double(b.y);
   double scale = 1 + std::max({std::fabs(ax), std::fabs(ay), std::fabs(bx), std::fabs(by)});
-  double m = scale * (P::exact ? 1e-12 : 1e-7);
+  double m = scale * (P::exact ? 1e-12 : 1e-7);  // to_double: within 1e-15 relative
   return {std::min(ax, bx) - m, std::max(ax, bx) + m, std::min(ay, by) - m, std::max(ay, by) + m};
 }
 
@@ -107,15 +108,27 @@ class SliceBuilder {
   using Point = Pt<FT>;
 
   SliceBuilder(const ContactModel& model, const Orientation& phi) : model_(model) {
-    if constexpr (P::exact) {
+    if constexpr (std::is_same_v<FT, Rational>) {
       c_ = phi.cos();
       s_ = phi.sin();
-    } else {
+    } else if constexpr (std::is_same_v<FT, double>) {
       double u = phi.u().get_d(), w = phi.w().get_d();
       c_ = (w * w - u * u) / (u * u + w * w);
       s_ = 2 * u * w / (u * u + w * w);
+    } else {
+      c_ = P::from_rational(phi.cos());
+      s_ = P::from_rational(phi.sin());
     }
     out_.orientation = phi;
+  }
+  // At t = tan(phi/2) given as numbers of the policy: cos = (1 - t^2)/(1 + t^2),
+  // sin = 2t/(1 + t^2).
+  SliceBuilder(const ContactModel& model, const FT& t, std::shared_ptr<const AlgebraicReal> root)
+      : model_(model) {
+    FT one = P::from_rational(Rational(1));
+    c_ = (one - t * t) / (one + t * t);
+    s_ = (t + t) / (one + t * t);
+    out_.root = std::move(root);
   }
 
   Slice<P> run() {
@@ -228,10 +241,19 @@ class SliceBuilder {
     if (!cache[id]) {
       const BasicContact& c = model_.contacts()[id];
       const CForm& f = along ? c.along : c.surface;
-      if constexpr (P::exact)
-        cache[id] = at_orientation(f.exact, c_, s_);
-      else
+      if constexpr (std::is_same_v<FT, double>) {
         cache[id] = at_orientation(f.approx, c_, s_);
+      } else if constexpr (std::is_same_v<FT, Rational>) {
+        cache[id] = at_orientation(f.exact, c_, s_);
+      } else {
+        TrigAffine<FT> g;
+        for (int i = 0; i < 3; ++i) {
+          g.ax[i] = P::from_rational(f.exact.ax[i]);
+          g.ay[i] = P::from_rational(f.exact.ay[i]);
+          g.b[i] = P::from_rational(f.exact.b[i]);
+        }
+        cache[id] = at_orientation(g, c_, s_);
+      }
     }
     return *cache[id];
   }
@@ -244,7 +266,7 @@ class SliceBuilder {
       const Line<FT>& l = surface_line(id);
       // Group by supporting line: (a, b, c) up to a nonzero factor.
       int found = -1;
-      if constexpr (P::exact) {
+      if constexpr (std::is_same_v<FT, Rational>) {
         // Canonical form: divided by a, or by b when a = 0.
         std::array<Rational, 3> key = sgn(l.a) != 0
                                           ? std::array<Rational, 3>{1, l.b / l.a, l.c / l.a}
@@ -267,8 +289,13 @@ class SliceBuilder {
     }
   }
 
-  // The float policy's line grouping: proportional within eps.
+  // Line grouping without canonical keys: exactly proportional (all 2x2
+  // minors vanish), or for the float policy proportional within eps.
   bool same_line(const Line<FT>& p, const Line<FT>& q) const {
+    if constexpr (P::exact) {
+      return P::sign(p.a * q.b - p.b * q.a) == 0 && P::sign(p.a * q.c - p.c * q.a) == 0 &&
+             P::sign(p.b * q.c - p.c * q.b) == 0;
+    }
     double np = std::hypot(P::to_double(p.a), P::to_double(p.b));
     double nq = std::hypot(P::to_double(q.a), P::to_double(q.b));
     auto near = [](double u, double v) { return std::fabs(u - v) <= 1e-9; };
@@ -499,8 +526,19 @@ class SliceBuilder {
 template <class P>
 Slice<P> compute_slice(const ContactModel& model, const Orientation& phi) {
   std::optional<ProtectRounding> protect;
-  if constexpr (P::exact) protect.emplace();
+  if constexpr (P::filtered) protect.emplace();
   return SliceBuilder<P>(model, phi).run();
+}
+
+Slice<RootPolicy> compute_slice_at_root(const ContactModel& model,
+                                        std::shared_ptr<const AlgebraicReal> t) {
+  if (auto q = t->rational_value()) {
+    // A rational root: the slice is the rational one, written in Q(t*).
+    RootNumber tq = RootNumber(*q);
+    return SliceBuilder<RootPolicy>(model, tq, t).run();
+  }
+  RootNumber theta = RootNumber::generator(t);
+  return SliceBuilder<RootPolicy>(model, theta, t).run();
 }
 
 template Slice<ExactPolicy> compute_slice<ExactPolicy>(const ContactModel&, const Orientation&);

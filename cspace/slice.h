@@ -3,6 +3,7 @@
 // contact set, and every point between them, with exact coordinates.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "cspace/contact_model.h"
@@ -26,9 +27,11 @@ struct Slice {
     Pt<FT> from, to;            // from < to lexicographically
     std::vector<int> contacts;  // ordered by name
   };
+  // The orientation: rational, or (event slices) the root t* of root_poly.
   Orientation orientation;
-  std::vector<Vertex> vertices;  // sorted by (x, y)
-  std::vector<Edge> edges;       // sorted by (from, to)
+  std::shared_ptr<const AlgebraicReal> root;  // set iff the orientation is irrational
+  std::vector<Vertex> vertices;               // sorted by (x, y)
+  std::vector<Edge> edges;                    // sorted by (from, to)
 };
 
 // At a fixed orientation every C-surface is a line and the C-obstacle is the
@@ -41,5 +44,10 @@ struct Slice {
 // midpoints, the breakpoints themselves too, and equal neighbours merged.
 template <class P>
 Slice<P> compute_slice(const ContactModel& model, const Orientation& phi);
+
+// The slice at an algebraic orientation t* = tan(phi/2) (an event slice):
+// the same construction with every number in Q(t*) and every sign exact.
+Slice<RootPolicy> compute_slice_at_root(const ContactModel& model,
+                                        std::shared_ptr<const AlgebraicReal> t);
 
 }  // namespace fineplan

@@ -1,5 +1,6 @@
 #include "kernel/root_number.h"
 
+#include <optional>
 #include <stdexcept>
 
 namespace fineplan {
@@ -39,6 +40,37 @@ Poly reduce(Poly a, const std::vector<Integer>& m) {
     trim(a);
   }
   return a;
+}
+
+// Quotient and remainder of a / b (b nonzero).
+std::pair<Poly, Poly> divmod(Poly a, const Poly& b) {
+  Poly q(a.size() >= b.size() ? a.size() - b.size() + 1 : 0);
+  while (!a.empty() && a.size() >= b.size()) {
+    Rational f = a.back() / b.back();
+    const std::size_t shift = a.size() - b.size();
+    q[shift] = f;
+    for (std::size_t i = 0; i < b.size(); ++i) a[shift + i] -= f * b[i];
+    a.pop_back();
+    trim(a);
+  }
+  trim(q);
+  return {q, a};
+}
+
+// The inverse of a modulo m when gcd(a, m) = 1 (extended Euclid over Q).
+std::optional<Poly> inverse_mod(const Poly& a, const Poly& m) {
+  Poly r0 = m, r1 = a, s0, s1{Rational(1)};
+  while (!r1.empty()) {
+    auto [q, r] = divmod(r0, r1);
+    Poly s2 = add(s0, mul(q, s1), -1);
+    r0 = std::move(r1);
+    r1 = std::move(r);
+    s0 = std::move(s1);
+    s1 = std::move(s2);
+  }
+  if (r0.size() != 1) return std::nullopt;  // a common factor
+  for (Rational& c : s0) c /= r0[0];
+  return s0;
 }
 
 // Rational interval enclosure of p over [lo, hi] (Horner, exact endpoints).
@@ -83,6 +115,15 @@ void RootNumber::normalize() {
     if (m.size() >= 2) {
       num_ = reduce(std::move(num_), m);
       den_ = reduce(std::move(den_), m);
+      // A polynomial in theta when the denominator is invertible modulo m
+      // (always when m is irreducible): num * den^-1 mod m, denominator 1.
+      if (den_.size() > 1) {
+        Poly mq(m.begin(), m.end());
+        if (auto inv = inverse_mod(den_, mq)) {
+          num_ = reduce(mul(num_, *inv), m);
+          den_ = {Rational(1)};
+        }
+      }
     }
   }
   // Scale so that the denominator's leading coefficient is 1.
@@ -176,6 +217,10 @@ std::string RootNumber::to_decimal(int digits) const {
     if (sgn(lo) * sgn(hi) > 0) {
       std::string a = fineplan::to_decimal(lo, digits), b = fineplan::to_decimal(hi, digits);
       if (a == b) return a;
+      // The value may be exactly the decimal between them (a rational the
+      // representation does not show): then that decimal is the answer.
+      if (auto d = parse_rational(b); d && (*this - RootNumber(*d)).sign() == 0)
+        return fineplan::to_decimal(*d, digits);
     }
     width /= Integer(1) << 64;
   }

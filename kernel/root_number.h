@@ -25,6 +25,7 @@ class RootNumber {
   RootNumber() = default;         // zero
   RootNumber(const Rational& q);  // NOLINT(google-explicit-constructor): constants mix freely
   RootNumber(int q) : RootNumber(Rational(q)) {}  // NOLINT(google-explicit-constructor)
+  RootNumber(double) = delete;                    // never through double
   // theta itself.
   static RootNumber generator(std::shared_ptr<const AlgebraicReal> theta);
   // p(theta) / q(theta); throws std::domain_error when q(theta) = 0.
