@@ -1,0 +1,48 @@
+// Primary states and their nominal graph G-Nom (thesis 5.2-5.3.1, DESIGN §4).
+//
+// A primary state is a connected component of the nominal configurations that
+// share one contact set (definitions 5.1-5.2, section 5.2.4). Over the
+// certified sweep, the pieces are the elements of each cell's slice (an edge
+// sweeps a piece of a C-face over the open interval, a vertex a piece of a
+// C-edge curve) and of each event slice; a cell element and an event element
+// with the same contact set belong to one state when the event element meets
+// the element's closure at that event (its limit there). G-Nom joins two
+// states when the closure of one meets the other (5.3.1).
+#pragma once
+
+#include <boost/graph/adjacency_list.hpp>
+
+#include <vector>
+
+#include "cspace/sweep.h"
+
+namespace fineplan {
+
+struct PrimaryState {
+  int id = 0;
+  std::vector<int> contacts;  // ordered by name
+  int order = 0;              // rank of the C-surface gradients (5.2)
+  int dim = 0;                // 2: C-face, 1: C-edge, 0: C-vertex
+  // The orientations the state occupies: from the first to the last cell or
+  // event of the sweep it meets (indices into the sweep's order of phi).
+  OrientationValue lo, hi;
+  bool lo_from_minus_infinity = false;
+  // Where a sample configuration lies: a cell (cell >= 0) or an event slice.
+  int cell = -1, event = -1;
+  bool on_edge = false;  // the sample's element: an edge (else a vertex)
+  int element = 0;       // index of that edge or vertex in its slice
+};
+
+using GNom = boost::adjacency_list<boost::setS, boost::vecS, boost::undirectedS>;
+
+struct PrimaryStates {
+  std::vector<PrimaryState> states;
+  GNom graph;  // vertex i is states[i]
+  // For every slice element, its state: cells[c].edges[j] -> state, etc.
+  std::vector<std::vector<int>> cell_edge_state, cell_vertex_state;
+  std::vector<std::vector<int>> event_edge_state, event_vertex_state;
+};
+
+PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep);
+
+}  // namespace fineplan
