@@ -123,12 +123,13 @@ class SliceBuilder {
   }
   // At t = tan(phi/2) given as numbers of the policy: cos = (1 - t^2)/(1 + t^2),
   // sin = 2t/(1 + t^2).
-  SliceBuilder(const ContactModel& model, const FT& t, std::shared_ptr<const AlgebraicReal> root)
+  SliceBuilder(const ContactModel& model, const FT& t,
+               const std::shared_ptr<const AlgebraicReal>& root)
       : model_(model) {
     FT one = P::from_rational(Rational(1));
     c_ = (one - t * t) / (one + t * t);
     s_ = (t + t) / (one + t * t);
-    out_.root = std::move(root);
+    out_.root = root;
   }
 
   Slice<P> run() {
@@ -531,7 +532,7 @@ Slice<P> compute_slice(const ContactModel& model, const Orientation& phi) {
 }
 
 Slice<RootPolicy> compute_slice_at_root(const ContactModel& model,
-                                        std::shared_ptr<const AlgebraicReal> t) {
+                                        const std::shared_ptr<const AlgebraicReal>& t) {
   if (auto q = t->rational_value()) {
     // A rational root: the slice is the rational one, written in Q(t*).
     RootNumber tq = RootNumber(*q);

@@ -48,6 +48,6 @@ Slice<P> compute_slice(const ContactModel& model, const Orientation& phi);
 // The slice at an algebraic orientation t* = tan(phi/2) (an event slice):
 // the same construction with every number in Q(t*) and every sign exact.
 Slice<RootPolicy> compute_slice_at_root(const ContactModel& model,
-                                        std::shared_ptr<const AlgebraicReal> t);
+                                        const std::shared_ptr<const AlgebraicReal>& t);
 
 }  // namespace fineplan

@@ -88,7 +88,9 @@ TEST_P(States, AdjacentStatesHaveDifferentOrders) {
       GetParam().c_str(), ps.states.size(), edges, redundant);
   EXPECT_GT(edges, 0);
   for (const auto& s : ps.states) {
-    if (s.dim == 2) EXPECT_EQ(s.order, 1) << testing::PrintToString(names(model, s.contacts));
+    if (s.dim == 2) {
+      EXPECT_EQ(s.order, 1) << testing::PrintToString(names(model, s.contacts));
+    }
     EXPECT_GE(s.order, 1);
     EXPECT_LE(s.order, 3);
   }

@@ -46,8 +46,10 @@ TEST_P(SweepFixture, CellsAndEventsCoverTheWindow) {
   EXPECT_EQ(s.cells.size(), whole ? s.events.size() : s.events.size() - 1);
   for (std::size_t i = 0; i < s.cells.size(); ++i) {
     const Cell& c = s.cells[i];
-    if (!c.from_minus_infinity) EXPECT_GT(compare_sample(c.sample, c.lo), 0);
-    if (!c.hi.infinite || c.sample.is_infinite()) EXPECT_LT(compare_sample(c.sample, c.hi), 0);
+    if (!c.from_minus_infinity) {
+      EXPECT_GT(compare_sample(c.sample, c.lo), 0);
+    }
+    EXPECT_LT(compare_sample(c.sample, c.hi), 0);
     EXPECT_FALSE(c.sample.is_infinite());
     // Consecutive: each cell ends where the next event is.
     const std::size_t next_event = whole ? i : i + 1;
