@@ -146,6 +146,12 @@ int AlgebraicReal::sign_at(const std::vector<Integer>& polynomial) const {
   std::vector<Integer> c = trimmed(polynomial);
   if (c.empty()) return 0;
   if (c.size() == 1) return sgn(c.front());
+  // A rational number: evaluate at it (decided once, cached). CGAL's
+  // Sign_at_1 refines the interval while Descartes' rule sees roots of the
+  // polynomial in it, and a refinement that lands exactly on a rational root
+  // collapses the interval to a point, violating the low < high precondition
+  // of its next Descartes test (CGAL 5.5.1; caught by the debug build).
+  if (auto r = rational_value()) return sgn(evaluate(c, *r));
   return static_cast<int>(kernel().sign_at_1_object()(to_polynomial(c), impl_->root));
 }
 

@@ -469,6 +469,14 @@ std::vector<std::string> brute_fixtures() {
   std::vector<std::string> out;
   for (const std::string& f : fixtures())
     if (ContactModel(load_fixture(f)).contacts().size() <= 80) out.push_back(f);
+#ifdef __SANITIZE_ADDRESS__
+  // The sanitizer build runs ten to thirty times slower: there the brute force
+  // (71 s for all fixtures in the release build, which runs them all) checks
+  // memory and undefined behaviour on the three smallest fixtures only.
+  std::erase_if(out, [](const std::string& f) {
+    return f != "flush_rational" && f != "vertex_on_vertex" && f != "phi_180";
+  });
+#endif
   return out;
 }
 
