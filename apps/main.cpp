@@ -1,19 +1,28 @@
 // The fineplan command line (INTERFACE §4). Exit 0 on success, 2 on refused
 // input (one message naming file, line, column, key and the fix; nothing
 // written), 1 on an internal error.
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 
+#include "cspace/c_edge_curve.h"
 #include "cspace/classify.h"
 #include "cspace/json_output.h"
 #include "cspace/slice.h"
 #include "cspace/slice_svg.h"
+#include "cspace/topology.h"
+#include "cspace/topology_output.h"
 #include "cspace/validate.h"
+
+extern char** environ;
 
 #ifndef FINEPLAN_POLICY
 #define FINEPLAN_POLICY ExactPolicy
@@ -67,6 +76,77 @@ void write_file(const std::string& path, const std::string& content) {
   std::filesystem::rename(tmp, path);
 }
 
+// A progress bar on standard error for runs longer than a second: redrawn in
+// place on a terminal, a line every five seconds otherwise.
+class Progress {
+ public:
+  explicit Progress(std::string what) : what_(std::move(what)), tty_(isatty(2) != 0) {}
+  ~Progress() {
+    if (shown_ && tty_) std::cerr << "\n";
+  }
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+  void operator()(std::size_t done, std::size_t total) {
+    const double s = elapsed();
+    if (s < 1.0 || (!tty_ && s - last_ < 5.0 && done < total)) return;
+    last_ = s;
+    shown_ = true;
+    const int width = 30;
+    const int filled = total ? static_cast<int>(width * done / total) : width;
+    char line[160];
+    std::snprintf(line, sizeof line, "%s [%s%s] %zu/%zu %.1f s", what_.c_str(),
+                  std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), done,
+                  total, s);
+    std::cerr << (tty_ ? "\r" : "") << line << (tty_ ? "" : "\n") << std::flush;
+  }
+
+ private:
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  std::string what_;
+  bool tty_;
+  bool shown_ = false;
+  double last_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// Runs a program (searched in PATH) with arguments, without a shell; its exit
+// status, or -1 when it cannot be started.
+int run_program(std::vector<std::string> args) {
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// The contact with this name, or exit status 2.
+int contact_arg(const ContactModel& model, const std::string& name) {
+  if (auto id = model.find(name)) return *id;
+  throw UsageError("'" + name + "' is not a basic contact of " + model.task().file +
+                   "; write vI/OBJ.eJ or eI/OBJ.vJ (INTERFACE §2), e.g. " +
+                   model.contacts()[model.by_name().front()].name);
+}
+
+void check_in_window(const ContactModel& model, const Orientation& phi, const char* what) {
+  const auto& w = model.task().orientation_window;
+  if (w && (phi < (*w)[0] || (*w)[1] < phi))
+    throw UsageError(std::string(what) + " (phi = " + degrees_display(phi) +
+                     " deg) is outside the orientation window [" + degrees_display((*w)[0]) + ", " +
+                     degrees_display((*w)[1]) + "] deg of " + model.task().file +
+                     "; choose an orientation inside it");
+}
+
+nlohmann::json poly_json(const QPoly& p) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Rational& c : p) out.push_back(to_string(c));
+  return out;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"fineplan: exact fine-motion planning under uncertainty (Suarez 1993)", "fineplan"};
   app.require_subcommand(1);
@@ -93,7 +173,39 @@ int run(int argc, char** argv) {
   slice_cmd->add_option("--at", at, "draw the moving part with its reference point at X Y")
       ->expected(2);
 
-  for (auto* sub : {classify_cmd, slice_cmd}) sub->positionals_at_end(false);
+  std::string svg_dir, dot_path, c1, c2, phi2s;
+  std::vector<std::string> range;
+  auto* cspace_cmd = app.add_subcommand(
+      "cspace", "the certified contact-space topology over the orientation window");
+  cspace_cmd->add_option("TASK", task_path, "task file, or 'default'")->required();
+  cspace_cmd->add_option("--json", json_path, "write the JSON here instead of standard output");
+  cspace_cmd->add_option("--svg", svg_dir,
+                         "draw the slice of every cell and event into this directory");
+  cspace_cmd->add_option("--range", range, "draw only the cells and events meeting PHI1..PHI2")
+      ->expected(2);
+  cspace_cmd->add_option("--dot", dot_path, "write G-Nom as Graphviz DOT here (and F.svg)");
+
+  auto* locate_cmd =
+      app.add_subcommand("locate", "the primary state (or free / obstacle) of a configuration");
+  locate_cmd->add_option("TASK", task_path, "task file, or 'default'")->required();
+  locate_cmd->add_option("X", xs, "x (mm), exact: 12.5, -7/3")->required();
+  locate_cmd->add_option("Y", ys, "y (mm)")->required();
+  locate_cmd->add_option("PHI", phis, "degrees, or t=P/Q, t=inf")->required();
+
+  auto* range_cmd =
+      app.add_subcommand("range", "the primary states meeting an orientation range PHI1..PHI2");
+  range_cmd->add_option("TASK", task_path, "task file, or 'default'")->required();
+  range_cmd->add_option("PHI1", phis, "lower end: degrees, or t=P/Q, t=inf")->required();
+  range_cmd->add_option("PHI2", phi2s, "upper end")->required();
+
+  auto* curve_cmd = app.add_subcommand(
+      "curve", "the C-edge curve of two basic contacts as a rational function of t = tan(phi/2)");
+  curve_cmd->add_option("TASK", task_path, "task file, or 'default'")->required();
+  curve_cmd->add_option("CONTACT1", c1, "a basic contact, e.g. v0/corner.e2")->required();
+  curve_cmd->add_option("CONTACT2", c2, "another one")->required();
+
+  for (auto* sub : {classify_cmd, slice_cmd, cspace_cmd, locate_cmd, range_cmd, curve_cmd})
+    sub->positionals_at_end(false);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -134,11 +246,144 @@ int run(int argc, char** argv) {
       std::cout << json;
     } else {
       write_file(json_path, json);
-      std::cout << "slice at phi = " << phi.degrees_decimal(12) << " deg (t = " << phi.t_string()
+      std::cout << "slice at phi = " << degrees_display(phi) << " deg (t = " << phi.t_string()
                 << "): " << slice.vertices.size() << " vertices, " << slice.edges.size()
                 << " edges -> " << json_path << (svg_path.empty() ? "" : ", " + svg_path) << "\n";
     }
     return 0;
+  }
+  if (*curve_cmd) {
+    ContactModel model = load_model(task_path);
+    const int a = contact_arg(model, c1), b = contact_arg(model, c2);
+    if (a == b)
+      throw UsageError("CONTACT1 and CONTACT2 are the same contact; name two different ones");
+    auto cv = c_edge_curve(model.contacts()[a], model.contacts()[b]);
+    if (!cv)
+      throw UsageError("the C-surfaces of " + c1 + " and " + c2 +
+                       " are parallel at every orientation: they have no C-edge curve");
+    nlohmann::json parallel = nlohmann::json::array();
+    for (const AlgebraicReal& r : AlgebraicReal::real_roots(cv->d))
+      parallel.push_back(orientation_json(OrientationValue{false, r}));
+    std::cout << nlohmann::json{{"contacts", {c1, c2}},
+                                {"variable", "t = tan(phi/2)"},
+                                {"x", {{"num", poly_json(cv->nx)}, {"den", poly_json(cv->d)}}},
+                                {"y", {{"num", poly_json(cv->ny)}, {"den", poly_json(cv->d)}}},
+                                // the finite t where d = 0: the lines are parallel
+                                {"parallel_at", parallel}}
+                     .dump(1)
+              << "\n";
+    return 0;
+  }
+  if constexpr (Policy::exact) {
+    if (*locate_cmd) {
+      Rational x = number_arg(xs, "X"), y = number_arg(ys, "Y");
+      Orientation phi = orientation_arg(phis);
+      ContactModel model = load_model(task_path);
+      check_in_window(model, phi, "PHI");
+      Topology topo = topology(model);
+      Location loc = locate(model, topo, x, y, phi);
+      nlohmann::json out = classification_json(model, loc.classification, phi);
+      out["state"] = loc.state >= 0 ? state_json(model, topo, loc.state) : nlohmann::json();
+      std::cout << out.dump() << "\n";
+      return 0;
+    }
+    if (*range_cmd) {
+      Orientation lo = orientation_arg(phis), hi = orientation_arg(phi2s);
+      if (hi < lo) throw UsageError("PHI1 is above PHI2; list the lower end first");
+      ContactModel model = load_model(task_path);
+      Topology topo = topology(model);
+      nlohmann::json states = nlohmann::json::array();
+      for (int id : states_meeting(topo, lo, hi)) states.push_back(state_json(model, topo, id));
+      std::cout << nlohmann::json{{"range", {orientation_json(lo), orientation_json(hi)}},
+                                  {"states", states}}
+                       .dump(1)
+                << "\n";
+      return 0;
+    }
+    if (*cspace_cmd) {
+      std::optional<std::pair<Orientation, Orientation>> only;
+      if (!range.empty()) {
+        only = {orientation_arg(range[0]), orientation_arg(range[1])};
+        if (only->second < only->first)
+          throw UsageError("--range: PHI1 is above PHI2; list the lower end first");
+      }
+      ContactModel model = load_model(task_path);
+      Topology topo;
+      {
+        Progress bar("fineplan cspace: slices");
+        topo = topology(model, [&](std::size_t d, std::size_t t) { bar(d, t); });
+      }
+      // Everything is computed before anything is written.
+      std::string json = topology_json(model, topo).dump(1) + "\n";
+      std::vector<std::pair<std::string, std::string>> svgs;
+      if (!svg_dir.empty()) {
+        const Sweep& sw = topo.sweep;
+        OrientationValue a = only ? OrientationValue::of(only->first) : OrientationValue();
+        OrientationValue b = only ? OrientationValue::of(only->second) : OrientationValue();
+        char name[64];
+        for (std::size_t c = 0; c < sw.cells.size(); ++c) {
+          const Cell& cell = sw.cells[c];
+          if (only &&
+              !((cell.from_minus_infinity || compare(cell.lo, b) < 0) && compare(a, cell.hi) < 0))
+            continue;
+          SvgOptions options;
+          options.title = model.task().file + " cell " + std::to_string(c);
+          std::snprintf(name, sizeof name, "cell_%03zu.svg", c);
+          svgs.push_back({name, slice_svg(model, cell.slice, options)});
+        }
+        for (std::size_t k = 0; k < sw.events.size(); ++k) {
+          const EventSlice& e = sw.events[k];
+          if (only && (compare(a, e.event.at) > 0 || compare(e.event.at, b) > 0)) continue;
+          SvgOptions options;
+          options.title = model.task().file + " event " + std::to_string(k);
+          std::snprintf(name, sizeof name, "event_%03zu.svg", k);
+          svgs.push_back({name, e.rational ? slice_svg(model, *e.rational, options)
+                                           : slice_svg(model, *e.algebraic, options)});
+        }
+      }
+      std::string dot = dot_path.empty() ? std::string() : gnom_dot(model, topo);
+      if (!svg_dir.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(svg_dir, ec);
+        if (ec) throw UsageError("cannot create the directory '" + svg_dir + "': " + ec.message());
+        for (const auto& [name, content] : svgs) write_file(svg_dir + "/" + name, content);
+      }
+      std::string dot_svg;
+      if (!dot_path.empty()) {
+        write_file(dot_path, dot);
+        std::filesystem::path svg = dot_path;
+        svg.replace_extension(".svg");
+        dot_svg = svg.string();
+        const std::string tmp = dot_svg + ".tmp-fineplan";
+        if (run_program({"dot", "-Tsvg", dot_path, "-o", tmp}) == 0) {
+          std::filesystem::rename(tmp, dot_svg);
+        } else {
+          std::filesystem::remove(tmp);
+          std::cerr << "fineplan: Graphviz 'dot' did not run; G-Nom is in " << dot_path
+                    << " only (apt-get install graphviz to draw " << dot_svg << ")\n";
+          dot_svg.clear();
+        }
+      }
+      std::ostream& human = json_path.empty() ? std::cerr : std::cout;
+      if (json_path.empty()) {
+        std::cout << json;
+      } else {
+        write_file(json_path, json);
+      }
+      human << topology_table(model, topo);
+      std::string wrote;
+      if (!json_path.empty()) wrote += json_path;
+      if (!svg_dir.empty())
+        wrote += (wrote.empty() ? "" : ", ") + std::to_string(svgs.size()) + " slice SVGs in " +
+                 svg_dir + "/";
+      if (!dot_path.empty()) wrote += (wrote.empty() ? "" : ", ") + dot_path;
+      if (!dot_svg.empty()) wrote += ", " + dot_svg;
+      if (!wrote.empty()) human << "wrote: " << wrote << "\n";
+      return 0;
+    }
+  } else {
+    if (*locate_cmd || *range_cmd || *cspace_cmd)
+      throw UsageError("this command is not in the float build yet; use the exact 'fineplan'");
   }
   return 2;
 }

@@ -22,6 +22,14 @@ std::string degrees_decimal(const AlgebraicReal& t, int digits) {
     if (sgn(dlo) == sgn(dhi)) {
       std::string a = to_decimal(dlo, digits), b = to_decimal(dhi, digits);
       if (a == b) return a;
+      // phi may be a decimal itself (t = tan(15 deg) = 2 - sqrt(3) is phi = 30
+      // deg): the truncations of the two bounds then differ forever. Once the
+      // bounds are 10^-(digits + 2) apart relatively, either one has `digits`
+      // correct significant digits; the lower one is written.
+      Rational gap = (dhi - dlo) * Rational(Integer(10) * 10);
+      Rational scale = abs(dlo);
+      for (int i = 0; i < digits; ++i) gap *= 10;
+      if (gap <= scale) return a;
     }
     width /= Integer(1) << 40;
   }
@@ -60,6 +68,14 @@ nlohmann::json coordinate_json(const RootNumber& v) {
   for (const Rational& c : v.num()) num.push_back(to_string(c));
   for (const Rational& c : v.den()) den.push_back(to_string(c));
   return {{"num", num}, {"den", den}};
+}
+
+std::string degrees_display(const Orientation& phi, int places) {
+  return to_rounded(*parse_rational(phi.degrees_decimal(places + 20)), places);
+}
+
+std::string degrees_display(const AlgebraicReal& t, int places) {
+  return to_rounded(*parse_rational(degrees_decimal(t, places + 20)), places);
 }
 
 nlohmann::json coordinate_json(const Rational& v) {

@@ -15,6 +15,11 @@ nlohmann::json orientation_json(const Orientation& phi);
 nlohmann::json orientation_json(const AlgebraicReal& t);
 // phi = 2 atan(t) in degrees with at least `digits` certified digits.
 std::string degrees_decimal(const AlgebraicReal& t, int digits = 32);
+// For a person (tables, titles; the JSON keeps the certified decimals): phi in
+// degrees rounded to `places` decimals, so -30 typed by a user reads "-30".
+std::string degrees_display(const Orientation& phi, int places = 9);
+std::string degrees_display(const AlgebraicReal& t, int places = 9);
+
 // A coordinate: the exact rational string (exact policy) or the double's
 // shortest round-trip decimal (float policy).
 nlohmann::json coordinate_json(const Rational& v);

@@ -4,81 +4,16 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "cspace/c_edge_curve.h"
 #include "cspace/classify.h"
+#include "kernel/polynomial.h"
 
 namespace fineplan {
 namespace {
 
-using Poly = std::vector<Rational>;  // c0 + c1 t + ...
-
-void trim(Poly& p) {
-  while (!p.empty() && p.back() == 0) p.pop_back();
-}
-Poly add(const Poly& a, const Poly& b, int sb = 1) {
-  Poly r(std::max(a.size(), b.size()));
-  for (std::size_t i = 0; i < a.size(); ++i) r[i] += a[i];
-  for (std::size_t i = 0; i < b.size(); ++i) r[i] += sb * b[i];
-  trim(r);
-  return r;
-}
-Poly mul(const Poly& a, const Poly& b) {
-  if (a.empty() || b.empty()) return {};
-  Poly r(a.size() + b.size() - 1);
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
-  trim(r);
-  return r;
-}
-std::pair<Poly, Poly> divmod(Poly a, const Poly& b) {
-  Poly q(a.size() >= b.size() ? a.size() - b.size() + 1 : 0);
-  while (!a.empty() && a.size() >= b.size()) {
-    Rational f = a.back() / b.back();
-    const std::size_t shift = a.size() - b.size();
-    q[shift] = f;
-    for (std::size_t i = 0; i < b.size(); ++i) a[shift + i] -= f * b[i];
-    a.pop_back();
-    trim(a);
-  }
-  trim(q);
-  return {q, a};
-}
-Poly gcd(Poly a, Poly b) {
-  while (!b.empty()) {
-    Poly r = divmod(a, b).second;
-    a = std::move(b);
-    b = std::move(r);
-  }
-  return a;
-}
-Rational eval(const Poly& p, const Rational& t) {
-  Rational v = 0;
-  for (std::size_t k = p.size(); k-- > 0;) v = v * t + p[k];
-  return v;
-}
-
-// (1 + t^2) times a coefficient k0 + cos k1 + sin k2 of a line at t.
-Poly lift(const Rational& k0, const Rational& k1, const Rational& k2) {
-  Poly p{k0 + k1, 2 * k2, k0 - k1};
-  trim(p);
-  return p;
-}
-
-struct LinePolys {
-  Poly a, b, c;
-};
-LinePolys line_polys(const BasicContact& k) {
-  const auto& f = k.surface.exact;
-  return {lift(f.ax[0], f.ax[1], f.ax[2]), lift(f.ay[0], f.ay[1], f.ay[2]),
-          lift(f.b[0], f.b[1], f.b[2])};
-}
+using Poly = QPoly;
 
 using RPt = Pt<RootNumber>;
-
-// A cell vertex as a curve over its cell: the intersection of two lines of
-// its contact set, x = nx / d, y = ny / d (Cramer, thesis 2.62-2.97).
-struct Curve {
-  Poly nx, ny, d;
-};
 
 RootNumber limit(const Poly& n, const Poly& d, const OrientationValue& at,
                  const std::shared_ptr<const AlgebraicReal>& theta) {
@@ -92,8 +27,8 @@ RootNumber limit(const Poly& n, const Poly& d, const OrientationValue& at,
   if (theta->sign_at(d) != 0) return RootNumber::ratio(theta, n, d);
   // Both vanish at the event (the two lines become parallel there): cancel
   // their common factor, the limit of the curve.
-  Poly g = gcd(n, d);
-  Poly n2 = divmod(n, g).first, d2 = divmod(d, g).first;
+  Poly g = qpoly::gcd(n, d);
+  Poly n2 = qpoly::divmod(n, g).first, d2 = qpoly::divmod(d, g).first;
   if (theta->sign_at(d2) == 0)
     throw std::logic_error("primary_states: a C-edge curve has a pole at an event");
   return RootNumber::ratio(theta, n2, d2);
@@ -201,22 +136,14 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
     for (std::size_t j = 0; j < sl.edges.size(); ++j)
       cell_enode[c].push_back(node(sl.edges[j].contacts, 2, c, -1, true, j));
     // Each vertex as a curve over the cell.
-    std::vector<Curve> curves;
+    std::vector<CEdgeCurve> curves;
     for (const auto& v : sl.vertices) {
-      bool found = false;
-      for (std::size_t i = 0; i < v.contacts.size() && !found; ++i)
-        for (std::size_t j = i + 1; j < v.contacts.size() && !found; ++j) {
-          LinePolys p = line_polys(model.contacts()[v.contacts[i]]);
-          LinePolys q = line_polys(model.contacts()[v.contacts[j]]);
-          Poly d = add(mul(p.a, q.b), mul(q.a, p.b), -1);
-          if (eval(d, ts) == 0) continue;
-          Curve cv{add(mul(p.b, q.c), mul(q.b, p.c), -1), add(mul(q.a, p.c), mul(p.a, q.c), -1), d};
-          if (eval(cv.nx, ts) / eval(d, ts) != v.at.x || eval(cv.ny, ts) / eval(d, ts) != v.at.y)
-            throw std::logic_error("primary_states: a vertex is not on its contacts' lines");
-          curves.push_back(std::move(cv));
-          found = true;
-        }
-      if (!found) throw std::logic_error("primary_states: a vertex with parallel contact lines");
+      auto cv = vertex_curve(model, v.contacts, ts);
+      if (!cv) throw std::logic_error("primary_states: a vertex with parallel contact lines");
+      const Rational d = qpoly::eval(cv->d, ts);
+      if (qpoly::eval(cv->nx, ts) / d != v.at.x || qpoly::eval(cv->ny, ts) / d != v.at.y)
+        throw std::logic_error("primary_states: a vertex is not on its contacts' lines");
+      curves.push_back(std::move(*cv));
     }
     std::map<std::pair<int, int>, int> vertex_at;  // cell vertex index by its exact point
     for (std::size_t j = 0; j < sl.edges.size(); ++j) {
@@ -239,7 +166,7 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
       std::shared_ptr<const AlgebraicReal> theta;
       if (!at.infinite) theta = std::make_shared<const AlgebraicReal>(at.t);
       std::vector<RPt> lim;
-      for (const Curve& cv : curves)
+      for (const CEdgeCurve& cv : curves)
         lim.push_back({limit(cv.nx, cv.d, at, theta), limit(cv.ny, cv.d, at, theta)});
       const Elements& el = ev_elements[k];
       auto relate = [&](int cell_node, int event_node) {
@@ -297,11 +224,40 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
     if (n.cell >= 0) return 2 * n.cell + (whole ? 0 : 1);
     return 2 * n.event + (whole ? 1 : 0);
   };
-  std::vector<std::pair<int, int>> span(out.states.size(), {1 << 30, -1});
-  for (std::size_t n = 0; n < nodes.size(); ++n) {
-    auto& sp = span[state_of[n]];
-    sp.first = std::min(sp.first, position(nodes[n]));
-    sp.second = std::max(sp.second, position(nodes[n]));
+  const int positions = static_cast<int>(nc + ne);
+  std::vector<std::vector<bool>> occupied(out.states.size(), std::vector<bool>(positions));
+  for (std::size_t n = 0; n < nodes.size(); ++n) occupied[state_of[n]][position(nodes[n])] = true;
+  // The span: from the first to the last position occupied; on the whole
+  // circle the positions are circular (event t = inf, the last, is followed by
+  // cell 0 from t = -inf), so the span is the complement of the longest
+  // circular run of unoccupied positions, and may pass through phi = 180 deg.
+  std::vector<std::pair<int, int>> span(out.states.size());
+  for (std::size_t st = 0; st < out.states.size(); ++st) {
+    const auto& occ = occupied[st];
+    int first = 0, last = positions - 1;
+    while (!occ[first]) ++first;
+    while (!occ[last]) --last;
+    if (whole) {
+      // Longest run of false, circularly; the span starts after it.
+      int best_len = 0, best_end = -1;  // the run ends just before best_end
+      for (int start = 0; start < positions; ++start) {
+        if (occ[start] || !occ[(start + positions - 1) % positions]) continue;
+        int len = 0;
+        while (len < positions && !occ[(start + len) % positions]) ++len;
+        if (len > best_len) {
+          best_len = len;
+          best_end = (start + len) % positions;
+        }
+      }
+      if (best_len == 0) {
+        out.states[st].whole_circle = true;
+      } else {
+        first = best_end;
+        last = (best_end - best_len - 1 + 2 * positions) % positions;
+        out.states[st].wraps = first > last;
+      }
+    }
+    span[st] = {first, last};
   }
   auto value_at = [&](int pos, bool low) {
     // A cell position is open: report its bounding event on that side.
@@ -313,6 +269,11 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
     return std::make_pair(sweep.events[(pos - (whole ? 1 : 0)) / 2].event.at, false);
   };
   for (std::size_t s = 0; s < out.states.size(); ++s) {
+    if (out.states[s].whole_circle) {
+      out.states[s].lo = out.states[s].hi = OrientationValue::at_infinity();
+      out.states[s].lo_from_minus_infinity = true;
+      continue;
+    }
     auto lo = value_at(span[s].first, true), hi = value_at(span[s].second, false);
     out.states[s].lo = lo.first;
     out.states[s].lo_from_minus_infinity = lo.second;

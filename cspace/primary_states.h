@@ -24,9 +24,14 @@ struct PrimaryState {
   int order = 0;              // rank of the C-surface gradients (5.2)
   int dim = 0;                // 2: C-face, 1: C-edge, 0: C-vertex
   // The orientations the state occupies: from the first to the last cell or
-  // event of the sweep it meets (indices into the sweep's order of phi).
+  // event of the sweep it meets, in the order of phi (a cell contributes its
+  // bounding event: the span is the closure). lo_from_minus_infinity: lo is
+  // phi = -180 deg (t = -inf). On the whole circle the order is circular:
+  // `wraps` says the span runs from lo up through phi = 180 deg to hi
+  // (lo > hi), `whole_circle` that the state meets every orientation.
   OrientationValue lo, hi;
   bool lo_from_minus_infinity = false;
+  bool wraps = false, whole_circle = false;
   // Where a sample configuration lies: a cell (cell >= 0) or an event slice.
   int cell = -1, event = -1;
   bool on_edge = false;  // the sample's element: an edge (else a vertex)

@@ -7,6 +7,8 @@
 #include <map>
 #include <sstream>
 
+#include "cspace/json_output.h"
+
 namespace fineplan {
 namespace {
 
@@ -50,6 +52,22 @@ std::string set_name(const ContactModel& model, const std::vector<int>& ids) {
   return s;
 }
 
+std::string poly_text(const std::vector<Integer>& c) {
+  std::string out;
+  for (std::size_t k = c.size(); k-- > 0;) {
+    if (c[k] == 0) continue;
+    std::string coef = Integer(abs(c[k])).get_str();
+    out += sgn(c[k]) < 0 ? (out.empty() ? "-" : " - ") : (out.empty() ? "" : " + ");
+    if (coef != "1" || k == 0) out += coef;
+    if (k >= 1) out += "t";
+    if (k >= 2) {
+      out += '^';
+      out += std::to_string(k);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 template <class P>
@@ -58,6 +76,12 @@ std::string slice_svg(const ContactModel& model, const Slice<P>& slice, const Sv
   auto d = [](const auto& v) { return P::to_double(v); };
   // Moving part at the chosen reference point.
   double c = slice.orientation.cos().get_d(), s = slice.orientation.sin().get_d();
+  if (slice.root) {  // an irrational event orientation: drawn at its double
+    auto [lo, hi] = slice.root->bounds(Rational(1, 1000000000));
+    const double t = Rational((lo + hi) / 2).get_d();
+    c = (1 - t * t) / (1 + t * t);
+    s = 2 * t / (1 + t * t);
+  }
   std::pair<double, double> at{0, 0};
   if (options.moving_at) {
     at = *options.moving_at;
@@ -111,10 +135,13 @@ std::string slice_svg(const ContactModel& model, const Slice<P>& slice, const Sv
       << "\" font-family=\"sans-serif\">\n";
   out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   out << "<text x=\"10\" y=\"18\" font-size=\"14\">"
-      << escape(options.title.empty() ? "fineplan slice" : options.title)
-      << " — phi = " << escape(slice.orientation.degrees_decimal(8))
-      << " deg (t = " << escape(slice.orientation.t_string().substr(0, 40)) << "), " << P::name
-      << " arithmetic"
+      << escape(options.title.empty() ? "fineplan slice" : options.title) << " — phi = "
+      << escape(slice.root ? degrees_display(*slice.root, 6)
+                           : degrees_display(slice.orientation, 6))
+      << " deg (t = " << (slice.root ? "root of " : "")
+      << escape(slice.root ? poly_text(slice.root->defining_polynomial())
+                           : slice.orientation.t_string().substr(0, 40))
+      << "), " << P::name << " arithmetic"
       << "</text>\n";
   auto polygon = [&](const std::vector<std::pair<double, double>>& pts, const std::string& style) {
     out << "<polygon points=\"";
@@ -186,5 +213,7 @@ template std::string slice_svg<ExactPolicy>(const ContactModel&, const Slice<Exa
                                             const SvgOptions&);
 template std::string slice_svg<FloatPolicy>(const ContactModel&, const Slice<FloatPolicy>&,
                                             const SvgOptions&);
+template std::string slice_svg<RootPolicy>(const ContactModel&, const Slice<RootPolicy>&,
+                                           const SvgOptions&);
 
 }  // namespace fineplan

@@ -113,4 +113,19 @@ std::string to_decimal(const Rational& q, int digits) {
   return out;
 }
 
+std::string to_rounded(const Rational& q, int places) {
+  Integer scale;
+  mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(places));
+  // round(|q| * 10^places) = floor(|q| * 10^places + 1/2)
+  Rational scaled = abs(q) * scale + Rational(1, 2);
+  Integer n;
+  mpz_fdiv_q(n.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
+  Rational r(n, scale);
+  r.canonicalize();
+  if (r == 0) return "0";
+  std::string out = to_decimal(r, places + 40);
+  if (sgn(q) < 0) out.insert(out.begin(), '-');
+  return out;
+}
+
 }  // namespace fineplan

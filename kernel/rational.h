@@ -29,6 +29,10 @@ std::string to_string(const Rational& q);
 // otherwise truncated toward zero after `digits` + 2 significant digits.
 std::string to_decimal(const Rational& q, int digits = 32);
 
+// For a person to read (never for exact output): q rounded half away from
+// zero to `places` decimals, trailing zeros trimmed ("-30", "12.5").
+std::string to_rounded(const Rational& q, int places);
+
 // Sign of a rational: -1, 0, +1.
 inline int sign(const Rational& q) {
   return sgn(q);

@@ -3,31 +3,18 @@
 #include <optional>
 #include <stdexcept>
 
+#include "kernel/polynomial.h"
+
 namespace fineplan {
 namespace {
 
 using Poly = RootNumber::Poly;
 
-void trim(Poly& p) {
-  while (!p.empty() && p.back() == 0) p.pop_back();
-}
-
-Poly add(const Poly& a, const Poly& b, int sign_b = 1) {
-  Poly r(std::max(a.size(), b.size()));
-  for (std::size_t i = 0; i < a.size(); ++i) r[i] += a[i];
-  for (std::size_t i = 0; i < b.size(); ++i) r[i] += sign_b > 0 ? b[i] : Rational(-b[i]);
-  trim(r);
-  return r;
-}
-
-Poly mul(const Poly& a, const Poly& b) {
-  if (a.empty() || b.empty()) return {};
-  Poly r(a.size() + b.size() - 1);
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
-  trim(r);
-  return r;
-}
+using qpoly::add;
+using qpoly::divmod;
+using qpoly::mul;
+using qpoly::sub;
+using qpoly::trim;
 
 // a mod m (m of degree >= 1 with nonzero leading coefficient).
 Poly reduce(Poly a, const std::vector<Integer>& m) {
@@ -42,27 +29,12 @@ Poly reduce(Poly a, const std::vector<Integer>& m) {
   return a;
 }
 
-// Quotient and remainder of a / b (b nonzero).
-std::pair<Poly, Poly> divmod(Poly a, const Poly& b) {
-  Poly q(a.size() >= b.size() ? a.size() - b.size() + 1 : 0);
-  while (!a.empty() && a.size() >= b.size()) {
-    Rational f = a.back() / b.back();
-    const std::size_t shift = a.size() - b.size();
-    q[shift] = f;
-    for (std::size_t i = 0; i < b.size(); ++i) a[shift + i] -= f * b[i];
-    a.pop_back();
-    trim(a);
-  }
-  trim(q);
-  return {q, a};
-}
-
 // The inverse of a modulo m when gcd(a, m) = 1 (extended Euclid over Q).
 std::optional<Poly> inverse_mod(const Poly& a, const Poly& m) {
   Poly r0 = m, r1 = a, s0, s1{Rational(1)};
   while (!r1.empty()) {
     auto [q, r] = divmod(r0, r1);
-    Poly s2 = add(s0, mul(q, s1), -1);
+    Poly s2 = sub(s0, mul(q, s1));
     r0 = std::move(r1);
     r1 = std::move(r);
     s0 = std::move(s1);
@@ -151,8 +123,8 @@ RootNumber operator+(const RootNumber& a, const RootNumber& b) {
 }
 
 RootNumber operator-(const RootNumber& a, const RootNumber& b) {
-  if (a.den_ == b.den_) return RootNumber::ratio(pick(a, b), add(a.num_, b.num_, -1), a.den_);
-  return RootNumber::ratio(pick(a, b), add(mul(a.num_, b.den_), mul(b.num_, a.den_), -1),
+  if (a.den_ == b.den_) return RootNumber::ratio(pick(a, b), sub(a.num_, b.num_), a.den_);
+  return RootNumber::ratio(pick(a, b), sub(mul(a.num_, b.den_), mul(b.num_, a.den_)),
                            mul(a.den_, b.den_));
 }
 
