@@ -28,6 +28,9 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+# Eigen (header-only): the companion-matrix root finder of the float topology
+# (cspace/float_topology.cpp).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 if(FINEPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -1,3 +1,5 @@
-# fineplan::cspace — basic contacts, C-surfaces, classification, slices.
+# fineplan::cspace — basic contacts, C-surfaces, classification, slices, the
+# topology over orientation (and its float build, which finds polynomial roots
+# with Eigen's companion-matrix solver).
 file(GLOB CSPACE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-fineplan_library(cspace SOURCES ${CSPACE_SOURCES} DEPS fineplan::kernel nlohmann_json::nlohmann_json)
+fineplan_library(cspace SOURCES ${CSPACE_SOURCES} DEPS fineplan::kernel nlohmann_json::nlohmann_json Eigen3::Eigen)

@@ -1,0 +1,151 @@
+// The contact-space topology over orientation in `double` (DESIGN §9): the
+// same events, cells and primary states as the exact pipeline
+// (critical_orientations -> sweep -> primary_states), built from the double
+// approximations of the C-surface coefficients, with real roots found
+// numerically (companion matrix, Eigen's PolynomialSolver) and every sign
+// taken with a stated tolerance. It exists to be benchmarked against the exact
+// build and to show where floating point goes wrong; compare_topologies counts
+// its disagreements (docs/decisions/0007-float-topology.md).
+//
+// Tolerances (all in float_topology.cpp, named k...):
+//   polynomial coefficient  zero if |c| <= 1e-12 x (sum of the absolute values
+//                           of the terms it was computed from)
+//   real root               |Im z| <= 1e-7 max(1, |Re z|), then Newton-polished
+//   equal events            |t1 - t2| <= 1e-7 max(1, |t|) (a double root splits
+//                           by ~ sqrt(2^-53) ~ 1e-8)
+//   at infinity             |t| > 1e9 (phi within 1.2e-7 deg of 180)
+//   on a closed patch       along / length2 in [-1e-9, 1 + 1e-9]
+//   slice points identical  within 1e-6 mm (states)
+// and compare_topologies matches within 1e-6 max(1, |t|) in t and 1e-6 mm.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cspace/contact_model.h"
+#include "cspace/critical_orientations.h"
+#include "cspace/primary_states.h"
+#include "cspace/slice.h"
+#include "cspace/sweep.h"
+
+namespace fineplan {
+
+struct FloatEvent {
+  double t = 0;                  // meaningful when !infinite
+  bool infinite = false;         // t = inf (phi = 180 deg)
+  std::vector<EventKind> kinds;  // distinct causes, sorted
+  Slice<FloatPolicy> slice;      // compute_slice<FloatPolicy> at the double t
+};
+
+struct FloatCell {
+  // The open interval (lo, hi); hi = +inf (HUGE_VAL) for the cell ending at
+  // t = inf; from_minus_infinity: lo = -inf (the cell wrapping through 180 deg
+  // on the whole circle).
+  double lo = 0, hi = 0;
+  bool from_minus_infinity = false;
+  double sample_t = 0;  // strictly inside, in double
+  Slice<FloatPolicy> slice;
+};
+
+struct FloatState {
+  int id = 0;
+  std::vector<int> contacts;  // ordered by name
+  int order = 0;
+  int dim = 0;  // 2: C-face, 1: C-edge, 0: C-vertex
+  // The orientations the state occupies, as in PrimaryState: lo_t = -inf
+  // (lo_infinite) when it starts in the cell from t = -inf, +inf (and
+  // lo_infinite) when it lies at the t = inf event only; hi_t = +inf
+  // (hi_infinite) when it reaches t = inf.
+  // On the whole circle (PrimaryState): wraps, the span runs from lo up
+  // through 180 deg to hi; whole_circle, it meets every orientation (lo_t =
+  // -inf, hi_t = +inf).
+  double lo_t = 0, hi_t = 0;
+  bool lo_infinite = false, hi_infinite = false;
+  bool wraps = false, whole_circle = false;
+  double x = 0, y = 0, t = 0;  // a sample configuration (t = +inf: phi = 180)
+  bool t_infinite = false;
+};
+
+struct FloatTopologyStats {
+  // As EventStats: parallel_candidates + triple_candidates (the combinations a
+  // search without pruning would consider, summed over the pieces).
+  std::size_t candidate_events = 0;
+  std::size_t parallel_candidates = 0, triple_candidates = 0;
+  std::size_t pruned_by_applicability = 0;  // not applicable, or the polynomial ~ 0
+  std::size_t pruned_by_box = 0;            // double boxes over the piece apart
+  // Numerical root solves: one per distinct polynomial (cached over pieces
+  // and sub-intervals), closed form for degree 1, companion matrix otherwise.
+  std::size_t root_solves = 0;
+  std::size_t companion_solves = 0;
+  // Roots accepted as real with a nonzero imaginary part (<= the tolerance),
+  // and roots beyond |t| = 1e9 dropped (t = inf is an event there anyway).
+  std::size_t near_real_roots = 0, roots_at_infinity = 0;
+  // Roots dropped because within the merge tolerance of a sub-interval end.
+  std::size_t roots_at_sub_interval_ends = 0;
+  // Roots that passed the double patch check (one per polynomial and root),
+  // before merging; then the distinct events after merging.
+  std::size_t real_events = 0;
+  std::size_t merged_events = 0;
+  std::size_t sub_intervals = 0, pieces = 0;
+};
+
+struct FloatTopology {
+  std::vector<FloatEvent> events;  // in the order of phi, t = inf last
+  std::vector<FloatCell> cells;    // in the order of phi
+  std::vector<FloatState> states;
+  std::vector<std::pair<int, int>> adjacency;  // G-Nom edges, a < b, sorted
+  FloatTopologyStats stats;
+};
+
+// progress(done, total) is called after each slice.
+FloatTopology float_topology(const ContactModel& model,
+                             const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+// INTERFACE §4 `cspace` with doubles:
+// {"arithmetic": "float",
+//  "critical_orientations": [{"t": number | "inf", "deg": "DECIMAL", "kinds": [..]}],
+//  "cells": [{"interval": [O1, O2], "sample": O, "slice": SLICE}],
+//  "states": [{"id", "contacts": [names], "order", "dim", "orientations": [O1, O2], "through_180",
+//              "sample": {"x", "y", "orientation": O}}],
+//  "adjacency": [[ID, ID], ...]}
+// with O = {"t": number | "inf", "deg": "DECIMAL"} (phi = -180 deg, the lower end
+// from t = -inf: {"t": "inf", "deg": "-180"}), as cspace/topology_output.cpp;
+// critical orientations also carry their "slice", states "through_180".
+nlohmann::json float_topology_json(const ContactModel& model, const FloatTopology& topo);
+
+// The exact topology in the float form (doubles within 1e-15 of the exact
+// values; slices rounded coordinate-wise): a reference for compare_topologies.
+FloatTopology float_topology_from_exact(const ContactModel& model, const Sweep& sweep,
+                                        const PrimaryStates& states);
+
+// Disagreements between the exact topology and a float one. Events match when
+// |t_float - t_exact| <= 1e-6 max(1, |t_exact|) (or both are t = inf), one to
+// one in order. States match one to one on (contact set, dim) with both span
+// ends equal within that tolerance. C-vertices (dim-0 states) match on their
+// contact set: missing / extra when unmatched, moved when the nearest match
+// is farther than 1e-6 mm in x or y or 1e-6 max(1, |t|) in t.
+struct TopologyDiff {
+  std::size_t exact_events = 0, float_events = 0, events_missing = 0, events_extra = 0;
+  std::size_t exact_states = 0, float_states = 0, states_missing = 0, states_extra = 0;
+  std::size_t c_vertices_missing = 0, c_vertices_extra = 0, c_vertices_moved = 0;
+  // states_missing / states_extra by dim (index 0, 1, 2).
+  std::size_t missing_by_dim[3] = {0, 0, 0}, extra_by_dim[3] = {0, 0, 0};
+  std::size_t exact_adjacency = 0, float_adjacency = 0;
+  // The first disagreements, one line each (for reports and debugging).
+  std::vector<std::string> details;
+  // Sum of the disagreement counts (0: the float build agrees).
+  std::size_t disagreements() const {
+    return events_missing + events_extra + states_missing + states_extra + c_vertices_missing +
+           c_vertices_extra + c_vertices_moved;
+  }
+};
+
+TopologyDiff compare_topologies(const ContactModel& model, const Sweep& exact_sweep,
+                                const PrimaryStates& exact_states, const FloatTopology& f);
+
+}  // namespace fineplan
