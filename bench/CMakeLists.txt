@@ -10,3 +10,14 @@ find_package(benchmark REQUIRED)
 add_executable(fineplan_bench cspace_bench.cpp)
 target_link_libraries(fineplan_bench PRIVATE fineplan::cspace benchmark::benchmark)
 target_compile_options(fineplan_bench PRIVATE -Wall -Wextra -Wpedantic)
+
+# The topology over orientation, exact vs float (issue 3; bench/RESULTS.md):
+#   <dir>/bench/fineplan_topology_bench [--all] [--repeat K] [--only NAME]
+#   valgrind --tool=callgrind --collect-atstart=no \
+#     <dir>/bench/fineplan_topology_bench --once block_corner exact
+add_executable(fineplan_topology_bench topology_bench.cpp)
+target_link_libraries(fineplan_topology_bench PRIVATE fineplan::cspace)
+target_compile_options(fineplan_topology_bench PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(fineplan_topology_bench PRIVATE
+  FINEPLAN_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+  FINEPLAN_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")

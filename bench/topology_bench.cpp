@@ -1,0 +1,221 @@
+// fineplan_topology_bench: the contact-space topology over the orientation
+// window, exact (critical_orientations + sweep + primary_states) against float
+// (float_topology), in one run, on fixtures of growing size (issue 3,
+// DESIGN §9, bench/RESULTS.md "Topology over orientation").
+//
+//   fineplan_topology_bench [--all] [--repeat K] [--only NAME]
+//       prints one markdown table row per fixture (--all adds the corpus
+//       fixtures whose exact topology takes more than 30 s here);
+//   fineplan_topology_bench --once NAME exact|float
+//       runs that one pipeline once, for
+//       `valgrind --tool=callgrind --collect-atstart=no`: only the pipeline is
+//       collected (CALLGRIND_TOGGLE_COLLECT around it).
+//
+// Fixtures: examples/block_corner.yaml; corpus tasks (tests/data/corpus);
+// generated tasks gonN: the moving part a convex N-gon with exact rational
+// vertices on the circle of radius 20 mm, against cspace_bench's notch block
+// (160 x 50 mm with a 44 x 30 mm rectangular notch), orientation window
+// [-20, 20] deg. Everything is deterministic (no random input).
+//
+// Columns: exact and float CPU time of the process (exact once, float the best of K runs,
+// default 3), their ratio, EventStats of the exact search (candidates =
+// parallel_candidates + triple_candidates, pruned by applicability / box /
+// enclosure, root isolations, real events, isolations per real event), the
+// interval filter's successes and exact fallbacks during the exact run
+// (kernel/filter.h, reset before it), the float search's root solves, states
+// of both, and compare_topologies' disagreements.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <functional>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#define FINEPLAN_CALLGRIND_TOGGLE() CALLGRIND_TOGGLE_COLLECT
+#else
+#define FINEPLAN_CALLGRIND_TOGGLE()
+#endif
+
+#include "cspace/contact_model.h"
+#include "cspace/critical_orientations.h"
+#include "cspace/float_topology.h"
+#include "cspace/primary_states.h"
+#include "cspace/sweep.h"
+#include "kernel/filter.h"
+#include "kernel/task.h"
+
+namespace {
+
+using namespace fineplan;
+
+std::string str(const Rational& q) {
+  return fineplan::to_string(q);
+}
+
+// The moving N-gon and the notch block of bench/cspace_bench.cpp.
+Polygon moving_ngon(int n) {
+  constexpr long D = 1000;
+  Polygon out;
+  for (int k = 0; k < n; ++k) {
+    const double theta = std::numbers::pi * (2 * k + 1) / n;
+    const Rational s(static_cast<long>(std::lround(std::tan(theta / 2) * D)), D);
+    const Rational s2 = s * s;
+    Rational x = 20 * (1 - s2) / (1 + s2), y = 40 * s / (1 + s2);
+    x.canonicalize();
+    y.canonicalize();
+    out.push_back({x, y});
+  }
+  return out;
+}
+Polygon notch_block() {
+  const int v[8][2] = {{-80, -50}, {80, -50},  {80, 0},  {22, 0},
+                       {22, -30},  {-22, -30}, {-22, 0}, {-80, 0}};
+  Polygon out;
+  for (const auto& p : v) out.push_back({Rational(p[0]), Rational(p[1])});
+  return out;
+}
+std::string polygon_yaml(const Polygon& p) {
+  std::ostringstream s;
+  s << "[";
+  for (std::size_t i = 0; i < p.size(); ++i)
+    s << (i ? ", " : "") << "[" << str(p[i].x) << ", " << str(p[i].y) << "]";
+  s << "]";
+  return s.str();
+}
+std::string ngon_task(int n) {
+  std::ostringstream y;
+  y << "format: 1\nstatic:\n  - name: notch\n    vertices: " << polygon_yaml(notch_block())
+    << "\nmoving:\n  name: gon" << n << "\n  vertices: " << polygon_yaml(moving_ngon(n))
+    << "\norientation_window: [-20, 20]\n";
+  return y.str();
+}
+
+struct Fixture {
+  std::string name;
+  std::function<Task()> load;
+};
+
+std::vector<Fixture> fixtures(bool all) {
+  const std::string corpus = std::string(FINEPLAN_TEST_DATA) + "/corpus/";
+  std::vector<Fixture> out;
+  out.push_back({"block_corner",
+                 [] { return load_task(std::string(FINEPLAN_EXAMPLES) + "/block_corner.yaml"); }});
+  std::vector<std::string> names{
+      "phi_180",          "flush_rational",   "vertex_on_vertex",   "collinear_edges",
+      "flush_irrational", "touching_statics", "two_static_objects", "u_shaped_part"};
+  if (all) {
+    names.emplace_back("pocket");
+    names.emplace_back("nonconvex_pair");
+  }
+  for (const std::string& n : names)
+    out.push_back({n, [corpus, n] { return load_task(corpus + n + ".yaml"); }});
+  for (int n : {3, 4, 6, 8}) {
+    out.push_back({"gon" + std::to_string(n),
+                   [n] { return parse_task(ngon_task(n), "gon" + std::to_string(n)); }});
+  }
+  return out;
+}
+
+// Process CPU time (the machine is shared: wall time counts other jobs).
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+int once(const std::vector<Fixture>& all, const std::string& name, const std::string& mode) {
+  for (const Fixture& f : all) {
+    if (f.name != name) continue;
+    const ContactModel model(f.load());
+    std::size_t states = 0;
+    FINEPLAN_CALLGRIND_TOGGLE();
+    if (mode == "exact") {
+      const Sweep s = sweep(model);
+      states = primary_states(model, s).states.size();
+    } else {
+      states = float_topology(model).states.size();
+    }
+    FINEPLAN_CALLGRIND_TOGGLE();
+    std::printf("%s %s: %zu states\n", name.c_str(), mode.c_str(), states);
+    return 0;
+  }
+  std::fprintf(stderr, "no fixture %s\n", name.c_str());
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool all = false;
+  int repeat = 3;
+  std::string only;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--all") {
+      all = true;
+    } else if (a == "--repeat" && i + 1 < argc) {
+      repeat = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--only" && i + 1 < argc) {
+      only = argv[++i];
+    } else if (a == "--once" && i + 2 < argc) {
+      return once(fixtures(true), argv[i + 1], argv[i + 2]);
+    } else {
+      std::fprintf(stderr,
+                   "usage: %s [--all] [--repeat K] [--only NAME] | --once NAME exact|float\n",
+                   argv[0]);
+      return 2;
+    }
+  }
+  std::printf(
+      "| fixture | contacts | exact s | float s | exact/float | candidates | pruned appl. / box / "
+      "encl. | root isolations | real events | isol./real | filter ok / fallbacks | float root "
+      "solves | events ex./fl. | states ex./fl. | float disagreements (ev. mis/ext, st. mis/ext, "
+      "CV mis/ext/moved) |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---|---:|---:|---:|---|---:|---|---|---|\n");
+  std::fflush(stdout);
+  for (const Fixture& f : fixtures(all)) {
+    if (!only.empty() && f.name != only) continue;
+    const ContactModel model(f.load());
+    filter_counters().reset();
+    double t0 = cpu_seconds();
+    const Sweep exact = sweep(model);
+    const PrimaryStates states = primary_states(model, exact);
+    const double exact_s = cpu_seconds() - t0;
+    const FilterCounters fc = filter_counters();
+    double float_s = 1e300;
+    FloatTopology topo;
+    for (int r = 0; r < repeat; ++r) {
+      t0 = cpu_seconds();
+      topo = float_topology(model);
+      float_s = std::min(float_s, cpu_seconds() - t0);
+    }
+    const TopologyDiff d = compare_topologies(model, exact, states, topo);
+    const EventStats& st = exact.stats;
+    const std::size_t candidates = st.parallel_candidates + st.triple_candidates;
+    std::printf(
+        "| %s | %zu | %.3f | %.4f | %.0f | %zu | %zu / %zu / %zu | %zu | %zu | %.2f | %llu / %llu "
+        "| "
+        "%zu | %zu / %zu | %zu / %zu | %zu/%zu, %zu/%zu, %zu/%zu/%zu |\n",
+        f.name.c_str(), model.contacts().size(), exact_s, float_s, exact_s / float_s, candidates,
+        st.pruned_by_applicability, st.pruned_by_box, st.pruned_by_enclosure, st.root_isolations,
+        st.real_events,
+        st.real_events
+            ? static_cast<double>(st.root_isolations) / static_cast<double>(st.real_events)
+            : 0.0,
+        static_cast<unsigned long long>(fc.filter_success),
+        static_cast<unsigned long long>(fc.exact_fallback), topo.stats.root_solves, d.exact_events,
+        d.float_events, d.exact_states, d.float_states, d.events_missing, d.events_extra,
+        d.states_missing, d.states_extra, d.c_vertices_missing, d.c_vertices_extra,
+        d.c_vertices_moved);
+    std::fflush(stdout);
+    for (const std::string& line : d.details)
+      std::fprintf(stderr, "  [%s] %s\n", f.name.c_str(), line.c_str());
+  }
+  return 0;
+}
