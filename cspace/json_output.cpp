@@ -20,8 +20,8 @@ std::string degrees_decimal(const AlgebraicReal& t, int digits) {
     Rational dlo = 2 * atan2_degrees_bounds(lo, 1, width).lo;
     Rational dhi = 2 * atan2_degrees_bounds(hi, 1, width).hi;
     if (sgn(dlo) == sgn(dhi)) {
-      std::string a = to_decimal(dlo, digits), b = to_decimal(dhi, digits);
-      if (a == b) return a;
+      if (auto common = common_decimal(dlo, dhi, digits)) return *common;
+      std::string a = to_decimal(dlo, digits);
       // phi may be a decimal itself (t = tan(15 deg) = 2 - sqrt(3) is phi = 30
       // deg): the truncations of the two bounds then differ forever. Once the
       // bounds are 10^-(digits + 2) apart relatively, either one has `digits`

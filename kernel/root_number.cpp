@@ -3,6 +3,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "kernel/certified.h"
 #include "kernel/polynomial.h"
 
 namespace fineplan {
@@ -187,12 +188,14 @@ std::string RootNumber::to_decimal(int digits) const {
     // The value is not zero; once lo and hi share a sign and their truncated
     // decimals agree, every printed digit is certified.
     if (sgn(lo) * sgn(hi) > 0) {
+      if (auto common = common_decimal(lo, hi, digits)) return *common;
       std::string a = fineplan::to_decimal(lo, digits), b = fineplan::to_decimal(hi, digits);
-      if (a == b) return a;
-      // The value may be exactly the decimal between them (a rational the
-      // representation does not show): then that decimal is the answer.
-      if (auto d = parse_rational(b); d && (*this - RootNumber(*d)).sign() == 0)
-        return fineplan::to_decimal(*d, digits);
+      // The value may be exactly a decimal (a rational the representation
+      // does not show): then the truncation of the bound on the side of zero
+      // is that decimal (b above zero, a below it) and is the answer.
+      for (const std::string* text : {&a, &b})
+        if (auto d = parse_rational(*text); d && (*this - RootNumber(*d)).sign() == 0)
+          return fineplan::to_decimal(*d, digits);
     }
     width /= Integer(1) << 64;
   }

@@ -20,6 +20,25 @@ TEST(RootNumber, MinimalPolynomialVanishes) {
   EXPECT_GT(t.sign(), 0);
 }
 
+// theta = sqrt 2 as a root of the reducible (t^2 - 2)(t^2 - 3): reduction
+// modulo it leaves (t^2 - 2) t + k non-constant, though it equals k at theta.
+// Its decimal is k's, above and below zero (truncation goes toward zero, so
+// the exact decimal is the upper bound's above zero and the lower one's below).
+TEST(RootNumber, HiddenDecimalsOfBothSigns) {
+  auto roots =
+      AlgebraicReal::real_roots_in(std::vector<Integer>{6, 0, -5, 0, 1}, 1, Rational(3, 2));
+  ASSERT_EQ(roots.size(), 1u);
+  auto th = std::make_shared<AlgebraicReal>(roots[0]);
+  RootNumber t = RootNumber::generator(th);
+  for (int k : {25, -25}) {
+    RootNumber v = (t * t - 2) * t + k;
+    EXPECT_EQ(v.to_decimal(), std::to_string(k));
+    EXPECT_EQ((v - k).sign(), 0);
+  }
+  RootNumber w = (t * t - 2) * t - Rational(5, 2);
+  EXPECT_EQ(w.to_decimal(), "-2.5");
+}
+
 TEST(RootNumber, InverseIsThetaPlusFour) {
   // theta^2 + 4 theta = 1  =>  1/theta = theta + 4.
   auto th = sqrt5_minus_2();
