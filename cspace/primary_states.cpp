@@ -1,5 +1,7 @@
 #include "cspace/primary_states.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <stdexcept>
@@ -52,6 +54,31 @@ bool on_segment(const RPt& p, const RPt& a, const RPt& b, bool open) {
   return open ? (s0 > 0 && s1 > 0) : (s0 >= 0 && s1 >= 0);
 }
 
+// A filter for the exact tests below: doubles within a relative 1e-15 of the
+// coordinates (RootNumber::approx). Two points that are equal have
+// approximations within 2e-15 of their magnitude, far inside the tolerance, so
+// a test refused by the filter is certainly false; the rest are decided
+// exactly.
+struct Approx {
+  double x, y;
+};
+Approx approx(const RPt& p) {
+  return {p.x.approx(), p.y.approx()};
+}
+double tolerance(Approx a, Approx b) {
+  return 1e-9 * (1 + std::max({std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)}));
+}
+bool may_be_same(Approx a, Approx b) {
+  const double tol = tolerance(a, b);
+  return std::abs(a.x - b.x) <= tol && std::abs(a.y - b.y) <= tol;
+}
+// p may lie on the closed segment [a, b]: inside its bounding box.
+bool may_be_on(Approx p, Approx a, Approx b) {
+  const double tol = tolerance(a, b) + tolerance(p, p);
+  return p.x >= std::min(a.x, b.x) - tol && p.x <= std::max(a.x, b.x) + tol &&
+         p.y >= std::min(a.y, b.y) - tol && p.y <= std::max(a.y, b.y) + tol;
+}
+
 struct UnionFind {
   std::vector<int> parent;
   int add() {
@@ -65,6 +92,8 @@ struct UnionFind {
 // The elements of one slice, in Q(t*) (rational slices are lifted).
 struct Elements {
   std::vector<RPt> vertex;
+  std::vector<Approx> vertex_approx;
+  std::vector<std::pair<Approx, Approx>> edge_approx;
   std::vector<std::vector<int>> vertex_set;
   std::vector<std::pair<RPt, RPt>> edge;
   std::vector<std::vector<int>> edge_set;
@@ -87,6 +116,8 @@ Elements elements_of(const Slice<P>& s) {
       e.edge.push_back({x.from, x.to});
     e.edge_set.push_back(x.contacts);
   }
+  for (const RPt& v : e.vertex) e.vertex_approx.push_back(approx(v));
+  for (const auto& [a, b] : e.edge) e.edge_approx.push_back({approx(a), approx(b)});
   return e;
 }
 
@@ -145,6 +176,7 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
         throw std::logic_error("primary_states: a vertex is not on its contacts' lines");
       curves.push_back(std::move(*cv));
     }
+    out.cell_vertex_curve.push_back(curves);
     std::map<std::pair<int, int>, int> vertex_at;  // cell vertex index by its exact point
     for (std::size_t j = 0; j < sl.edges.size(); ++j) {
       for (std::size_t v = 0; v < sl.vertices.size(); ++v) {
@@ -166,8 +198,11 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
       std::shared_ptr<const AlgebraicReal> theta;
       if (!at.infinite) theta = std::make_shared<const AlgebraicReal>(at.t);
       std::vector<RPt> lim;
-      for (const CEdgeCurve& cv : curves)
+      std::vector<Approx> lim_approx;
+      for (const CEdgeCurve& cv : curves) {
         lim.push_back({limit(cv.nx, cv.d, at, theta), limit(cv.ny, cv.d, at, theta)});
+        lim_approx.push_back(approx(lim.back()));
+      }
       const Elements& el = ev_elements[k];
       auto relate = [&](int cell_node, int event_node) {
         adjacent.push_back({cell_node, event_node});
@@ -175,18 +210,32 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
       };
       for (std::size_t v = 0; v < curves.size(); ++v) {
         for (std::size_t x = 0; x < el.vertex.size(); ++x)
-          if (same(lim[v], el.vertex[x])) relate(cell_vnode[c][v], ev_vnode[k][x]);
+          if (may_be_same(lim_approx[v], el.vertex_approx[x]) && same(lim[v], el.vertex[x]))
+            relate(cell_vnode[c][v], ev_vnode[k][x]);
         for (std::size_t x = 0; x < el.edge.size(); ++x)
-          if (on_segment(lim[v], el.edge[x].first, el.edge[x].second, true))
+          if (may_be_on(lim_approx[v], el.edge_approx[x].first, el.edge_approx[x].second) &&
+              on_segment(lim[v], el.edge[x].first, el.edge[x].second, true))
             relate(cell_vnode[c][v], ev_enode[k][x]);
       }
       for (std::size_t j = 0; j < sl.edges.size(); ++j) {
-        const RPt& p1 = lim[vertex_at.at({static_cast<int>(j), 0})];
-        const RPt& p2 = lim[vertex_at.at({static_cast<int>(j), 1})];
+        const int v1 = vertex_at.at({static_cast<int>(j), 0});
+        const int v2 = vertex_at.at({static_cast<int>(j), 1});
+        const RPt& p1 = lim[v1];
+        const RPt& p2 = lim[v2];
+        const Approx a1 = lim_approx[v1], a2 = lim_approx[v2];
         for (std::size_t x = 0; x < el.vertex.size(); ++x)
-          if (on_segment(el.vertex[x], p1, p2, false)) relate(cell_enode[c][j], ev_vnode[k][x]);
+          if (may_be_on(el.vertex_approx[x], a1, a2) && on_segment(el.vertex[x], p1, p2, false))
+            relate(cell_enode[c][j], ev_vnode[k][x]);
         for (std::size_t x = 0; x < el.edge.size(); ++x) {
           const auto& [q1, q2] = el.edge[x];
+          const auto& [b1, b2] = el.edge_approx[x];
+          // The segments' boxes must meet for any of the three tests to hold.
+          const double tol = tolerance(a1, a2) + tolerance(b1, b2);
+          if (std::max(a1.x, a2.x) + tol < std::min(b1.x, b2.x) ||
+              std::max(b1.x, b2.x) + tol < std::min(a1.x, a2.x) ||
+              std::max(a1.y, a2.y) + tol < std::min(b1.y, b2.y) ||
+              std::max(b1.y, b2.y) + tol < std::min(a1.y, a2.y))
+            continue;
           RPt mid{(q1.x + q2.x) / 2, (q1.y + q2.y) / 2};
           if (on_segment(p1, q1, q2, true) || on_segment(p2, q1, q2, true) ||
               on_segment(mid, p1, p2, false))

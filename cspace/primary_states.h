@@ -14,6 +14,7 @@
 
 #include <vector>
 
+#include "cspace/c_edge_curve.h"
 #include "cspace/sweep.h"
 
 namespace fineplan {
@@ -46,6 +47,9 @@ struct PrimaryStates {
   // For every slice element, its state: cells[c].edges[j] -> state, etc.
   std::vector<std::vector<int>> cell_edge_state, cell_vertex_state;
   std::vector<std::vector<int>> event_edge_state, event_vertex_state;
+  // Each cell vertex as a curve over its cell (2.62-2.97): cells[c].vertices[j]
+  // is at (nx / d, ny / d) of cell_vertex_curve[c][j] for every t of the cell.
+  std::vector<std::vector<CEdgeCurve>> cell_vertex_curve;
 };
 
 PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep);

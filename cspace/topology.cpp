@@ -5,8 +5,6 @@
 #include <set>
 #include <stdexcept>
 
-#include "cspace/c_edge_curve.h"
-
 namespace fineplan {
 namespace {
 
@@ -85,28 +83,27 @@ Location locate(const ContactModel& model, const Topology& topo, const Rational&
   } else {
     // Inside a cell the slice keeps its structure (certified): its vertices
     // are C-edge curves over the cell, evaluated exactly at phi.
-    const Cell& cell = sw.cells[loc.cell];
-    const auto& sl = cell.slice;
+    const auto& sl = sw.cells[loc.cell].slice;
     const Rational t = phi.t();
-    std::vector<Pt<Rational>> moved;
-    moved.reserve(sl.vertices.size());
-    for (const auto& vx : sl.vertices) {
-      auto cv = vertex_curve(model, vx.contacts, t);
-      if (!cv) throw std::logic_error("locate: a cell vertex with parallel contact lines");
-      const Rational d = qpoly::eval(cv->d, t);
-      moved.push_back({qpoly::eval(cv->nx, t) / d, qpoly::eval(cv->ny, t) / d});
-    }
+    const auto& curves = topo.states.cell_vertex_curve[loc.cell];
+    // Only elements with the configuration's contact set can hold it.
+    auto moved = [&](std::size_t j) {
+      const CEdgeCurve& cv = curves[j];
+      const Rational d = qpoly::eval(cv.d, t);
+      if (d == 0) throw std::logic_error("locate: a cell vertex's curve has a pole in its cell");
+      return Pt<Rational>{qpoly::eval(cv.nx, t) / d, qpoly::eval(cv.ny, t) / d};
+    };
     auto end_vertex = [&](const Pt<Rational>& q) {
       for (std::size_t j = 0; j < sl.vertices.size(); ++j)
         if (same(sl.vertices[j].at, q)) return j;
       throw std::logic_error("locate: an edge end is not a slice vertex");
     };
-    for (std::size_t j = 0; j < moved.size() && vertex < 0; ++j)
-      if (same(moved[j], p)) vertex = static_cast<int>(j);
+    for (std::size_t j = 0; j < sl.vertices.size() && vertex < 0; ++j)
+      if (sl.vertices[j].contacts == contacts && same(moved(j), p)) vertex = static_cast<int>(j);
     for (std::size_t j = 0; j < sl.edges.size() && vertex < 0 && edge < 0; ++j) {
       if (sl.edges[j].contacts != contacts) continue;
-      if (on_open_segment(p, moved[end_vertex(sl.edges[j].from)],
-                          moved[end_vertex(sl.edges[j].to)]))
+      if (on_open_segment(p, moved(end_vertex(sl.edges[j].from)),
+                          moved(end_vertex(sl.edges[j].to))))
         edge = static_cast<int>(j);
     }
     if (vertex >= 0 && sl.vertices[vertex].contacts == contacts)
