@@ -6,6 +6,7 @@
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +16,7 @@
 
 #include "cspace/c_edge_curve.h"
 #include "cspace/classify.h"
+#include "cspace/float_topology.h"
 #include "cspace/json_output.h"
 #include "cspace/slice.h"
 #include "cspace/slice_svg.h"
@@ -382,8 +384,35 @@ int run(int argc, char** argv) {
       return 0;
     }
   } else {
-    if (*locate_cmd || *range_cmd || *cspace_cmd)
-      throw UsageError("this command is not in the float build yet; use the exact 'fineplan'");
+    if (*cspace_cmd) {
+      // The float build of the topology (cspace/float_topology.h), for
+      // comparison: JSON with doubles; pictures are drawn by the exact build.
+      if (!svg_dir.empty() || !dot_path.empty() || !range.empty())
+        throw UsageError("--svg, --dot and --range are drawn by the exact 'fineplan' only");
+      ContactModel model = load_model(task_path);
+      FloatTopology topo;
+      {
+        Progress bar("fineplan-float cspace: slices");
+        topo = float_topology(model, [&](std::size_t d, std::size_t t) { bar(d, t); });
+      }
+      std::string json = float_topology_json(model, topo).dump(1) + "\n";
+      std::ostream& human = json_path.empty() ? std::cerr : std::cout;
+      if (json_path.empty()) {
+        std::cout << json;
+      } else {
+        write_file(json_path, json);
+      }
+      int dims[3] = {0, 0, 0};
+      for (const FloatState& st : topo.states) ++dims[std::clamp(st.dim, 0, 2)];
+      human << "contact space of " << model.task().file
+            << " (float arithmetic): " << topo.events.size() << " critical orientations, "
+            << topo.cells.size() << " cells, " << topo.states.size() << " states (C-faces "
+            << dims[2] << ", C-edges " << dims[1] << ", C-vertices " << dims[0] << "), "
+            << topo.adjacency.size() << " adjacencies\n";
+      return 0;
+    }
+    if (*locate_cmd || *range_cmd)
+      throw UsageError("locate and range are queries of the exact build; use 'fineplan'");
   }
   return 2;
 }

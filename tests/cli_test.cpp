@@ -20,8 +20,11 @@ struct Outcome {
   std::string out;
 };
 
-Outcome run(const std::string& binary, const std::string& args) {
-  std::string cmd = std::string(FINEPLAN_BINARY_DIR) + "/apps/" + binary + " " + args + " 2>&1";
+// stderr: where the program's standard error goes ("2>&1": with the output).
+Outcome run(const std::string& binary, const std::string& args,
+            const std::string& stderr_to = "2>&1") {
+  std::string cmd =
+      std::string(FINEPLAN_BINARY_DIR) + "/apps/" + binary + " " + args + " " + stderr_to;
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
   std::string out;
   std::array<char, 4096> buf{};
@@ -148,6 +151,138 @@ TEST(Cli, SliceAtPhi180) {
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["orientation"]["t"], "inf");
   EXPECT_EQ(j["orientation"]["deg"], "180");
+}
+
+// Runs a command with its standard error discarded: the JSON alone.
+Outcome run_json(const std::string& binary, const std::string& args) {
+  return run(binary, args, "2>/dev/null");
+}
+
+std::size_t files_in(const fs::path& dir) {
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) n += e.is_regular_file();
+  return n;
+}
+
+TEST(Cli, CspaceWritesJsonSlicesAndGNom) {
+  fs::path d = temp_dir();
+  fs::path json = d / "c.json", svg = d / "svg", dot = d / "g.dot";
+  Outcome r = run("fineplan", "cspace default --json " + json.string() + " --svg " + svg.string() +
+                                  " --dot " + dot.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("primary states:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("critical orientations:"), std::string::npos) << r.out;
+  std::ifstream in(json);
+  auto j = nlohmann::json::parse(in);
+  ASSERT_TRUE(j.contains("critical_orientations") && j.contains("cells") && j.contains("states") &&
+              j.contains("adjacency"));
+  const std::size_t events = j["critical_orientations"].size(), cells = j["cells"].size();
+  EXPECT_GE(events, 2u);  // at least the window ends
+  EXPECT_EQ(cells + 1, events);
+  for (const auto& c : j["cells"]) {
+    EXPECT_EQ(c["interval"].size(), 2u);
+    EXPECT_TRUE(c["sample"].contains("t"));
+    EXPECT_TRUE(c["slice"].contains("edges"));
+  }
+  bool goal = false;
+  for (const auto& s : j["states"]) {
+    for (const char* key : {"id", "contacts", "order", "dim", "orientations", "sample"})
+      EXPECT_TRUE(s.contains(key)) << key;
+    EXPECT_TRUE(s["sample"].contains("x") && s["sample"].contains("y") &&
+                s["sample"].contains("orientation"));
+    goal |= s["dim"] == 0 && s["sample"]["x"] == "50" && s["sample"]["y"] == "25";
+  }
+  EXPECT_TRUE(goal) << "the goal C-vertex (50, 25, 0)";
+  for (const auto& a : j["adjacency"]) EXPECT_LT(a[0].get<int>(), a[1].get<int>());
+  EXPECT_EQ(files_in(svg), cells + events);
+  std::ifstream g(dot);
+  std::string text((std::istreambuf_iterator<char>(g)), {});
+  EXPECT_NE(text.find("graph GNom"), std::string::npos);
+  EXPECT_TRUE(fs::exists(d / "g.svg")) << "Graphviz draws G-Nom";
+  fs::remove_all(d);
+}
+
+TEST(Cli, CspaceRangeDrawsOnlyWhatMeetsIt) {
+  fs::path d = temp_dir();
+  Outcome all = run_json("fineplan", "cspace default");
+  ASSERT_EQ(all.status, 0) << all.out;
+  auto j = nlohmann::json::parse(all.out);
+  Outcome r = run("fineplan", "cspace default --svg " + (d / "svg").string() +
+                                  " --range -10 10 --json " + (d / "c.json").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  // The events inside [-10, 10] deg and the cells meeting it, counted from the JSON.
+  std::size_t expect = 0;
+  auto deg = [](const nlohmann::json& o) { return std::stod(o["deg"].get<std::string>()); };
+  for (const auto& e : j["critical_orientations"]) expect += deg(e) >= -10 && deg(e) <= 10;
+  for (const auto& c : j["cells"])
+    expect += deg(c["interval"][0]) < 10 && deg(c["interval"][1]) > -10;
+  EXPECT_EQ(files_in(d / "svg"), expect);
+  EXPECT_LT(expect, j["cells"].size() + j["critical_orientations"].size());
+  fs::remove_all(d);
+}
+
+TEST(Cli, CspaceOfARefusedTaskWritesNothing) {
+  fs::path d = temp_dir();
+  write(d / "bad.yaml", kClockwise);
+  Outcome r = run("fineplan", "cspace " + (d / "bad.yaml").string() + " --json " +
+                                  (d / "c.json").string() + " --svg " + (d / "svg").string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_FALSE(fs::exists(d / "c.json"));
+  EXPECT_FALSE(fs::exists(d / "svg"));
+  fs::remove_all(d);
+}
+
+TEST(Cli, LocateTheGoal) {
+  Outcome r = run_json("fineplan", "locate default 50 25 0");
+  ASSERT_EQ(r.status, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["class"], "contact");
+  EXPECT_EQ(j["state"]["dim"], 0);
+  EXPECT_EQ(j["state"]["order"], 3);
+  EXPECT_EQ(j["state"]["contacts"], j["contacts"]);
+  Outcome free = run_json("fineplan", "locate default 150 150 0");
+  ASSERT_EQ(free.status, 0) << free.out;
+  EXPECT_TRUE(nlohmann::json::parse(free.out)["state"].is_null());
+}
+
+TEST(Cli, LocateOutsideTheWindowIsRefused) {
+  Outcome r = run("fineplan", "locate default 50 25 70");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("outside the orientation window"), std::string::npos) << r.out;
+}
+
+TEST(Cli, RangeListsTheStatesMeetingIt) {
+  Outcome r = run_json("fineplan", "range default -1 1");
+  ASSERT_EQ(r.status, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j["states"].size(), 0u);
+  Outcome wrong = run("fineplan", "range default 10 -10");
+  EXPECT_EQ(wrong.status, 2) << wrong.out;
+}
+
+TEST(Cli, CurveOfTwoContacts) {
+  Outcome r = run_json("fineplan", "curve default v0/corner.e2 e0/corner.v3");
+  ASSERT_EQ(r.status, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["x"]["den"], j["y"]["den"]);
+  EXPECT_GT(j["x"]["num"].size(), 0u);
+  Outcome parallel = run("fineplan", "curve default v0/corner.e2 v1/corner.e2");
+  EXPECT_EQ(parallel.status, 2) << parallel.out;
+  EXPECT_NE(parallel.out.find("parallel at every orientation"), std::string::npos);
+  Outcome unknown = run("fineplan", "curve default v9/corner.e2 v1/corner.e2");
+  EXPECT_EQ(unknown.status, 2) << unknown.out;
+  EXPECT_NE(unknown.out.find("is not a basic contact"), std::string::npos);
+}
+
+TEST(Cli, FloatCspaceHasTheSameStatesOnTheDefaultTask) {
+  Outcome exact = run_json("fineplan", "cspace default");
+  Outcome flt = run_json("fineplan-float", "cspace default");
+  ASSERT_EQ(exact.status, 0) << exact.out;
+  ASSERT_EQ(flt.status, 0) << flt.out;
+  auto e = nlohmann::json::parse(exact.out), f = nlohmann::json::parse(flt.out);
+  EXPECT_EQ(e["states"].size(), f["states"].size());
+  EXPECT_EQ(e["adjacency"].size(), f["adjacency"].size());
+  EXPECT_EQ(e["critical_orientations"].size(), f["critical_orientations"].size());
 }
 
 }  // namespace
