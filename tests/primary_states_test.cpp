@@ -3,11 +3,10 @@
 
 #include <boost/graph/connected_components.hpp>
 
-#include <algorithm>
-#include <cstdio>
 #include <filesystem>
 
 #include "cspace/primary_states.h"
+#include "support/names.h"
 
 namespace fineplan {
 namespace {
@@ -21,109 +20,8 @@ ContactModel load(const std::string& name) {
 }
 
 std::vector<std::string> names(const ContactModel& m, const std::vector<int>& ids) {
-  std::vector<std::string> out;
-  for (int id : ids) out.push_back(m.contacts()[id].name);
-  return out;
+  return testing_support::contact_names(m, ids);
 }
-
-class States : public ::testing::TestWithParam<std::string> {};
-
-// Proposition 5.3: adjacent primary states have different orders. Its proof
-// shows that one contact set strictly contains the other; the order then
-// grows unless the extra contacts are redundant (thesis fig. 2.10), which for
-// polygons happens at a vertex on a vertex: the four basic contacts of that
-// vertex pair have rank 2 together. So: strict nesting always, order of the
-// larger >= order of the smaller, and equal orders only when the larger set
-// holds all four contacts of some vertex pair.
-bool holds_vertex_pair(const ContactModel& m, const std::vector<int>& set) {
-  for (int id : set) {
-    const BasicContact& c = m.contacts()[id];
-    if (c.type != ContactType::VertexOnEdge) continue;
-    const int na = static_cast<int>(m.task().statics[c.object].vertices.size());
-    const int nb = static_cast<int>(m.task().moving.vertices.size());
-    // The vertex pair (moving c.moving, static c.fixed): its four contacts.
-    const std::string i = std::to_string(c.moving), j = std::to_string(c.fixed);
-    const std::string ip = std::to_string((c.moving + nb - 1) % nb);
-    const std::string jp = std::to_string((c.fixed + na - 1) % na);
-    const std::string obj = m.task().statics[c.object].name;
-    int found = 0;
-    for (const std::string& name :
-         {"v" + i + "/" + obj + ".e" + j, "v" + i + "/" + obj + ".e" + jp,
-          "e" + i + "/" + obj + ".v" + j, "e" + ip + "/" + obj + ".v" + j})
-      for (int k : set) found += m.contacts()[k].name == name;
-    if (found == 4) return true;
-  }
-  return false;
-}
-
-TEST_P(States, AdjacentStatesHaveDifferentOrders) {
-  ContactModel model = load(GetParam());
-  Sweep sw = sweep(model);
-  PrimaryStates ps = primary_states(model, sw);
-  ASSERT_FALSE(ps.states.empty());
-  auto [ei, ee] = boost::edges(ps.graph);
-  int edges = 0, redundant = 0;
-  for (auto it = ei; it != ee; ++it) {
-    const auto* a = &ps.states[boost::source(*it, ps.graph)];
-    const auto* b = &ps.states[boost::target(*it, ps.graph)];
-    if (a->contacts.size() > b->contacts.size()) std::swap(a, b);  // b: the larger set
-    EXPECT_TRUE(std::includes(
-        b->contacts.begin(), b->contacts.end(), a->contacts.begin(), a->contacts.end(),
-        [&](int x, int y) { return model.contacts()[x].name < model.contacts()[y].name; }))
-        << GetParam() << ": " << testing::PrintToString(names(model, a->contacts)) << " ~ "
-        << testing::PrintToString(names(model, b->contacts));
-    EXPECT_LT(a->contacts.size(), b->contacts.size());
-    EXPECT_GE(b->order, a->order);
-    if (a->order == b->order) {
-      ++redundant;
-      EXPECT_TRUE(holds_vertex_pair(model, b->contacts))
-          << GetParam() << ": equal orders without redundant contacts: "
-          << testing::PrintToString(names(model, a->contacts)) << " ~ "
-          << testing::PrintToString(names(model, b->contacts));
-    }
-    ++edges;
-  }
-  std::printf(
-      "[ states   ] %s: %zu states, %d G-Nom edges, %d between equal orders (vertex on vertex)\n",
-      GetParam().c_str(), ps.states.size(), edges, redundant);
-  EXPECT_GT(edges, 0);
-  for (const auto& s : ps.states) {
-    if (s.dim == 2) {
-      EXPECT_EQ(s.order, 1) << testing::PrintToString(names(model, s.contacts));
-    }
-    EXPECT_GE(s.order, 1);
-    EXPECT_LE(s.order, 3);
-  }
-  // Every element's state carries the element's contact set.
-  for (std::size_t c = 0; c < sw.cells.size(); ++c)
-    for (std::size_t j = 0; j < sw.cells[c].slice.edges.size(); ++j)
-      EXPECT_EQ(ps.states[ps.cell_edge_state[c][j]].contacts, sw.cells[c].slice.edges[j].contacts);
-}
-
-// Every C-edge curve (a state of order 2 met by a cell) ends in C-vertices
-// (states of order 3) or at the window: its G-Nom neighbours include an order-3
-// state, or it reaches a window end.
-TEST_P(States, CEdgesEndInCVertices) {
-  ContactModel model = load(GetParam());
-  Sweep sw = sweep(model);
-  PrimaryStates ps = primary_states(model, sw);
-  for (const auto& s : ps.states) {
-    if (s.order != 2 || s.dim != 1 || s.cell < 0) continue;
-    bool ends = false;
-    auto [ai, ae] = boost::adjacent_vertices(s.id, ps.graph);
-    for (auto it = ai; it != ae; ++it) ends |= ps.states[*it].order == 3;
-    if (model.task().orientation_window) {
-      const auto& w = *model.task().orientation_window;
-      ends |= compare(s.lo, OrientationValue::of(w[0])) == 0 ||
-              compare(s.hi, OrientationValue::of(w[1])) == 0;
-    }
-    EXPECT_TRUE(ends) << GetParam() << ": " << testing::PrintToString(names(model, s.contacts));
-  }
-}
-
-INSTANTIATE_TEST_SUITE_P(Fixtures, States,
-                         ::testing::Values("block_corner", "flush_rational", "flush_irrational",
-                                           "vertex_on_vertex", "phi_180"));
 
 TEST(States, BlockInCornerGoalIsACVertexAndGNomIsConnected) {
   ContactModel model = load("block_corner");

@@ -3,9 +3,15 @@
 // points on the slices' elements, inside cells and at rational events); the
 // range query agrees with the states' orientation spans (a different
 // computation: element maps against spans); C-edge curves lie on both
-// C-surfaces exactly and pass through the slices' vertices.
+// C-surfaces exactly and pass through the slices' vertices. And on every
+// fixture: Proposition 5.3 for G-Nom's edges, and every C-edge ends in
+// C-vertices or at the window.
 #include <gtest/gtest.h>
 
+#include <boost/graph/adjacency_list.hpp>
+
+#include <algorithm>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <random>
@@ -15,6 +21,7 @@
 #include "cspace/topology.h"
 #include "kernel/task.h"
 #include "support/fixtures.h"
+#include "support/names.h"
 #include "support/rationals.h"
 
 namespace fineplan {
@@ -22,6 +29,10 @@ namespace {
 
 using testing_support::Fixture;
 using testing_support::frac;
+
+std::vector<std::string> names(const ContactModel& m, const std::vector<int>& ids) {
+  return testing_support::contact_names(m, ids);
+}
 
 std::vector<Fixture> topology_fixtures() {
   std::vector<Fixture> out = testing_support::fixtures();
@@ -85,8 +96,8 @@ Pt<Rational> on_edge(std::mt19937_64& rng, const Pt<FT>& a, const Pt<FT>& b) {
   return {a.x + k * (b.x - a.x), a.y + k * (b.y - a.y)};
 }
 
-TEST_P(Topo, LocateAgreesWithClassify) {
-  const Computed& c = computed(GetParam());
+void LocateAgreesWithClassify(const Fixture& fixture) {
+  const Computed& c = computed(fixture);
   const ContactModel& model = *c.model;
   const Topology& topo = c.topo;
   std::mt19937_64 rng(20261214);
@@ -169,21 +180,21 @@ TEST_P(Topo, LocateAgreesWithClassify) {
       if (::testing::Test::HasFatalFailure()) return;
     }
   }
-  std::cout << GetParam().name << ": " << total << " configurations, " << free << " free, "
-            << obstacle << " obstacle, " << contacts << " contact (C-faces " << dims[2]
-            << ", C-edges " << dims[1] << ", C-vertices " << dims[0] << ")\n";
+  std::cout << fixture.name << ": " << total << " configurations, " << free << " free, " << obstacle
+            << " obstacle, " << contacts << " contact (C-faces " << dims[2] << ", C-edges "
+            << dims[1] << ", C-vertices " << dims[0] << ")\n";
   EXPECT_GE(total, 10000u);
   EXPECT_GT(free, 0u);
   EXPECT_GT(contacts, 1000u);
 }
 
-TEST_P(Topo, LocateRefusesOrientationsOutsideTheWindow) {
-  const Computed& c = computed(GetParam());
+void LocateRefusesOrientationsOutsideTheWindow(const Fixture& fixture) {
+  const Computed& c = computed(fixture);
   const auto& w = c.model->task().orientation_window;
-  if (!w) GTEST_SKIP() << "the whole circle";
+  if (!w) return;  // the whole circle
   const Orientation beyond =
       Orientation::from_t((*w)[1].is_infinite() ? Rational(0) : (*w)[1].t() + 1);
-  if (!((*w)[1] < beyond)) GTEST_SKIP() << "the window ends at 180 deg";
+  if (!((*w)[1] < beyond)) return;  // the window ends at 180 deg
   EXPECT_THROW(locate(*c.model, c.topo, 0, 0, beyond), std::out_of_range);
 }
 
@@ -191,8 +202,8 @@ TEST_P(Topo, LocateRefusesOrientationsOutsideTheWindow) {
 // orientations it meets form an interval (an arc on the whole circle), and
 // the query (which looks at the elements cell by cell and event by event)
 // must find exactly the states whose span meets the range.
-TEST_P(Topo, RangeQueryMatchesTheSpans) {
-  const Computed& c = computed(GetParam());
+void RangeQueryMatchesTheSpans(const Fixture& fixture) {
+  const Computed& c = computed(fixture);
   const Topology& topo = c.topo;
   std::mt19937_64 rng(7);
   std::vector<Orientation> ends;
@@ -245,8 +256,8 @@ TEST_P(Topo, RangeQueryMatchesTheSpans) {
 // Every slice vertex of every cell sample lies on the C-edge curve of each
 // pair of its contacts that is not parallel there, and the curve lies on both
 // C-surfaces at any orientation (checked exactly at random rational t).
-TEST_P(Topo, CEdgeCurvesPassThroughTheVerticesAndLieOnBothSurfaces) {
-  const Computed& c = computed(GetParam());
+void CEdgeCurvesPassThroughTheVerticesAndLieOnBothSurfaces(const Fixture& fixture) {
+  const Computed& c = computed(fixture);
   const ContactModel& model = *c.model;
   std::mt19937_64 rng(11);
   int curves = 0;
@@ -276,6 +287,135 @@ TEST_P(Topo, CEdgeCurvesPassThroughTheVerticesAndLieOnBothSurfaces) {
         }
   }
   EXPECT_GT(curves, 0);
+}
+
+// Proposition 5.3: adjacent primary states have different orders. Its proof
+// shows that one contact set strictly contains the other; the order then
+// grows unless the extra contacts are redundant (thesis fig. 2.10), which for
+// polygons happens at a vertex on a vertex: the four basic contacts of that
+// vertex pair have rank 2 together. So: strict nesting always, order of the
+// larger >= order of the smaller, and equal orders only when the larger set
+// holds all four contacts of some vertex pair.
+bool holds_vertex_pair(const ContactModel& m, const std::vector<int>& set) {
+  for (int id : set) {
+    const BasicContact& c = m.contacts()[id];
+    if (c.type != ContactType::VertexOnEdge) continue;
+    const int na = static_cast<int>(m.task().statics[c.object].vertices.size());
+    const int nb = static_cast<int>(m.task().moving.vertices.size());
+    // The vertex pair (moving c.moving, static c.fixed): its four contacts.
+    const std::string i = std::to_string(c.moving), j = std::to_string(c.fixed);
+    const std::string ip = std::to_string((c.moving + nb - 1) % nb);
+    const std::string jp = std::to_string((c.fixed + na - 1) % na);
+    const std::string obj = m.task().statics[c.object].name;
+    int found = 0;
+    for (const std::string& name :
+         {"v" + i + "/" + obj + ".e" + j, "v" + i + "/" + obj + ".e" + jp,
+          "e" + i + "/" + obj + ".v" + j, "e" + ip + "/" + obj + ".v" + j})
+      for (int k : set) found += m.contacts()[k].name == name;
+    if (found == 4) return true;
+  }
+  return false;
+}
+
+void AdjacentStatesHaveDifferentOrders(const Fixture& fixture) {
+  const Computed& c = computed(fixture);
+  const ContactModel& model = *c.model;
+  const Sweep& sw = c.topo.sweep;
+  const PrimaryStates& ps = c.topo.states;
+  ASSERT_FALSE(ps.states.empty());
+  auto [ei, ee] = boost::edges(ps.graph);
+  int edges = 0, redundant = 0;
+  for (auto it = ei; it != ee; ++it) {
+    const auto* a = &ps.states[boost::source(*it, ps.graph)];
+    const auto* b = &ps.states[boost::target(*it, ps.graph)];
+    if (a->contacts.size() > b->contacts.size()) std::swap(a, b);  // b: the larger set
+    EXPECT_TRUE(std::includes(
+        b->contacts.begin(), b->contacts.end(), a->contacts.begin(), a->contacts.end(),
+        [&](int x, int y) { return model.contacts()[x].name < model.contacts()[y].name; }))
+        << fixture.name << ": " << testing::PrintToString(names(model, a->contacts)) << " ~ "
+        << testing::PrintToString(names(model, b->contacts));
+    EXPECT_LT(a->contacts.size(), b->contacts.size());
+    EXPECT_GE(b->order, a->order);
+    if (a->order == b->order) {
+      ++redundant;
+      EXPECT_TRUE(holds_vertex_pair(model, b->contacts))
+          << fixture.name << ": equal orders without redundant contacts: "
+          << testing::PrintToString(names(model, a->contacts)) << " ~ "
+          << testing::PrintToString(names(model, b->contacts));
+    }
+    ++edges;
+  }
+  std::printf(
+      "[ states   ] %s: %zu states, %d G-Nom edges, %d between equal orders (vertex on vertex)\n",
+      fixture.name.c_str(), ps.states.size(), edges, redundant);
+  EXPECT_GT(edges, 0);
+  for (const auto& s : ps.states) {
+    if (s.dim == 2) {
+      EXPECT_EQ(s.order, 1) << testing::PrintToString(names(model, s.contacts));
+    }
+    EXPECT_GE(s.order, 1);
+    EXPECT_LE(s.order, 3);
+  }
+  // Every element's state carries the element's contact set.
+  for (std::size_t k = 0; k < sw.cells.size(); ++k)
+    for (std::size_t j = 0; j < sw.cells[k].slice.edges.size(); ++j)
+      EXPECT_EQ(ps.states[ps.cell_edge_state[k][j]].contacts, sw.cells[k].slice.edges[j].contacts);
+}
+
+// Every C-edge curve (a state of order 2 met by a cell) ends in C-vertices
+// (states of order 3) or at the window: its G-Nom neighbours include an order-3
+// state, or it reaches a window end.
+void CEdgesEndInCVertices(const Fixture& fixture) {
+  const Computed& c = computed(fixture);
+  const ContactModel& model = *c.model;
+  const PrimaryStates& ps = c.topo.states;
+  for (const auto& s : ps.states) {
+    if (s.order != 2 || s.dim != 1 || s.cell < 0) continue;
+    bool ends = s.whole_circle;  // a closed C-edge around the whole circle has no end
+    auto [ai, ae] = boost::adjacent_vertices(s.id, ps.graph);
+    for (auto it = ai; it != ae; ++it) ends |= ps.states[*it].order == 3;
+    if (model.task().orientation_window) {
+      const auto& w = *model.task().orientation_window;
+      ends |= compare(s.lo, OrientationValue::of(w[0])) == 0 ||
+              compare(s.hi, OrientationValue::of(w[1])) == 0;
+    }
+    EXPECT_TRUE(ends) << fixture.name << ": " << testing::PrintToString(names(model, s.contacts));
+  }
+}
+
+// One test per fixture (CTest runs each test in its own process, and the
+// topology is computed once per process).
+TEST_P(Topo, QueriesAndStructure) {
+  {
+    SCOPED_TRACE("LocateAgreesWithClassify");
+    LocateAgreesWithClassify(GetParam());
+    if (HasFatalFailure()) return;
+  }
+  {
+    SCOPED_TRACE("LocateRefusesOrientationsOutsideTheWindow");
+    LocateRefusesOrientationsOutsideTheWindow(GetParam());
+    if (HasFatalFailure()) return;
+  }
+  {
+    SCOPED_TRACE("RangeQueryMatchesTheSpans");
+    RangeQueryMatchesTheSpans(GetParam());
+    if (HasFatalFailure()) return;
+  }
+  {
+    SCOPED_TRACE("CEdgeCurvesPassThroughTheVerticesAndLieOnBothSurfaces");
+    CEdgeCurvesPassThroughTheVerticesAndLieOnBothSurfaces(GetParam());
+    if (HasFatalFailure()) return;
+  }
+  {
+    SCOPED_TRACE("AdjacentStatesHaveDifferentOrders");
+    AdjacentStatesHaveDifferentOrders(GetParam());
+    if (HasFatalFailure()) return;
+  }
+  {
+    SCOPED_TRACE("CEdgesEndInCVertices");
+    CEdgesEndInCVertices(GetParam());
+    if (HasFatalFailure()) return;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, Topo, ::testing::ValuesIn(topology_fixtures()),
