@@ -16,7 +16,7 @@ target_compile_options(fineplan_bench PRIVATE -Wall -Wextra -Wpedantic)
 #   valgrind --tool=callgrind --collect-atstart=no \
 #     <dir>/bench/fineplan_topology_bench --once block_corner exact
 add_executable(fineplan_topology_bench topology_bench.cpp)
-target_link_libraries(fineplan_topology_bench PRIVATE fineplan::cspace)
+target_link_libraries(fineplan_topology_bench PRIVATE fineplan::cspace benchmark::benchmark)
 target_compile_options(fineplan_topology_bench PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(fineplan_topology_bench PRIVATE
   FINEPLAN_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"

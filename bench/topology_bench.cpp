@@ -3,9 +3,12 @@
 // (float_topology), in one run, on fixtures of growing size (issue 3,
 // DESIGN §9, bench/RESULTS.md "Topology over orientation").
 //
-//   fineplan_topology_bench [--all] [--repeat K] [--only NAME]
-//       prints one markdown table row per fixture (--all adds the corpus
-//       fixtures whose exact topology takes more than 30 s here);
+//   fineplan_topology_bench [--all] [--repeat K] [--only NAME] [benchmark flags]
+//       Google Benchmark: topology_exact/NAME (one iteration) and
+//       topology_float/NAME (K iterations, default 3) per fixture, process CPU
+//       time, with the event counts as counters; then one markdown table row
+//       per fixture (--all adds the corpus fixtures whose exact topology takes
+//       more than 30 s here);
 //   fineplan_topology_bench --once NAME exact|float
 //       runs that one pipeline once, for
 //       `valgrind --tool=callgrind --collect-atstart=no`: only the pipeline is
@@ -24,12 +27,16 @@
 // interval filter's successes and exact fallbacks during the exact run
 // (kernel/filter.h, reset before it), the float search's root solves, states
 // of both, and compare_topologies' disagreements.
+#include <benchmark/benchmark.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <functional>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -151,7 +158,50 @@ int once(const std::vector<Fixture>& all, const std::string& name, const std::st
 
 }  // namespace
 
+// One row of the table: filled by the two benchmarks of a fixture.
+struct Row {
+  std::size_t contacts = 0;
+  double exact_s = 0, float_s = 1e300;
+  EventStats stats;
+  FilterCounters filter;
+  std::unique_ptr<Sweep> exact;
+  std::unique_ptr<PrimaryStates> states;
+  FloatTopology topo;
+};
+
+void bench_exact(benchmark::State& state, const ContactModel* model, Row* row) {
+  for (auto _ : state) {
+    filter_counters().reset();
+    const double t0 = cpu_seconds();
+    auto s = std::make_unique<Sweep>(sweep(*model));
+    auto ps = std::make_unique<PrimaryStates>(primary_states(*model, *s));
+    row->exact_s = cpu_seconds() - t0;
+    row->filter = filter_counters();
+    row->stats = s->stats;
+    row->exact = std::move(s);
+    row->states = std::move(ps);
+  }
+  const EventStats& st = row->stats;
+  state.counters["candidates"] = static_cast<double>(st.parallel_candidates + st.triple_candidates);
+  state.counters["isolations"] = static_cast<double>(st.root_isolations);
+  state.counters["real_events"] = static_cast<double>(st.real_events);
+  state.counters["filter_ok"] = static_cast<double>(row->filter.filter_success);
+  state.counters["fallbacks"] = static_cast<double>(row->filter.exact_fallback);
+  state.counters["states"] = static_cast<double>(row->states->states.size());
+}
+
+void bench_float(benchmark::State& state, const ContactModel* model, Row* row) {
+  for (auto _ : state) {
+    const double t0 = cpu_seconds();
+    row->topo = float_topology(*model);
+    row->float_s = std::min(row->float_s, cpu_seconds() - t0);
+  }
+  state.counters["root_solves"] = static_cast<double>(row->topo.stats.root_solves);
+  state.counters["states"] = static_cast<double>(row->topo.states.size());
+}
+
 int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);  // takes --benchmark_* flags out of argv
   bool all = false;
   int repeat = 3;
   std::string only;
@@ -172,50 +222,57 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  std::vector<std::unique_ptr<ContactModel>> models;
+  std::vector<std::pair<std::string, std::unique_ptr<Row>>> rows;
+  for (const Fixture& f : fixtures(all)) {
+    if (!only.empty() && f.name != only) continue;
+    models.push_back(std::make_unique<ContactModel>(f.load()));
+    rows.emplace_back(f.name, std::make_unique<Row>());
+    rows.back().second->contacts = models.back()->contacts().size();
+    // Registered in this order, so the exact run precedes the float one.
+    benchmark::RegisterBenchmark(("topology_exact/" + f.name).c_str(), bench_exact,
+                                 models.back().get(), rows.back().second.get())
+        ->Iterations(1)
+        ->MeasureProcessCPUTime()
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("topology_float/" + f.name).c_str(), bench_float,
+                                 models.back().get(), rows.back().second.get())
+        ->Iterations(repeat)
+        ->MeasureProcessCPUTime()
+        ->Unit(benchmark::kMillisecond);
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
   std::printf(
-      "| fixture | contacts | exact s | float s | exact/float | candidates | pruned appl. / box / "
+      "\n| fixture | contacts | exact s | float s | exact/float | candidates | pruned appl. / box "
+      "/ "
       "encl. | root isolations | real events | isol./real | filter ok / fallbacks | float root "
       "solves | events ex./fl. | states ex./fl. | float disagreements (ev. mis/ext, st. mis/ext, "
       "CV mis/ext/moved) |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---|---:|---:|---:|---|---:|---|---|---|\n");
-  std::fflush(stdout);
-  for (const Fixture& f : fixtures(all)) {
-    if (!only.empty() && f.name != only) continue;
-    const ContactModel model(f.load());
-    filter_counters().reset();
-    double t0 = cpu_seconds();
-    const Sweep exact = sweep(model);
-    const PrimaryStates states = primary_states(model, exact);
-    const double exact_s = cpu_seconds() - t0;
-    const FilterCounters fc = filter_counters();
-    double float_s = 1e300;
-    FloatTopology topo;
-    for (int r = 0; r < repeat; ++r) {
-      t0 = cpu_seconds();
-      topo = float_topology(model);
-      float_s = std::min(float_s, cpu_seconds() - t0);
-    }
-    const TopologyDiff d = compare_topologies(model, exact, states, topo);
-    const EventStats& st = exact.stats;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string& name = rows[i].first;
+    const Row& r = *rows[i].second;
+    if (!r.exact || r.float_s > 1e299) continue;  // filtered out by --benchmark_filter
+    const TopologyDiff d = compare_topologies(*models[i], *r.exact, *r.states, r.topo);
+    const EventStats& st = r.stats;
     const std::size_t candidates = st.parallel_candidates + st.triple_candidates;
     std::printf(
         "| %s | %zu | %.3f | %.4f | %.0f | %zu | %zu / %zu / %zu | %zu | %zu | %.2f | %llu / %llu "
-        "| "
-        "%zu | %zu / %zu | %zu / %zu | %zu/%zu, %zu/%zu, %zu/%zu/%zu |\n",
-        f.name.c_str(), model.contacts().size(), exact_s, float_s, exact_s / float_s, candidates,
+        "| %zu | %zu / %zu | %zu / %zu | %zu/%zu, %zu/%zu, %zu/%zu/%zu |\n",
+        name.c_str(), r.contacts, r.exact_s, r.float_s, r.exact_s / r.float_s, candidates,
         st.pruned_by_applicability, st.pruned_by_box, st.pruned_by_enclosure, st.root_isolations,
         st.real_events,
         st.real_events
             ? static_cast<double>(st.root_isolations) / static_cast<double>(st.real_events)
             : 0.0,
-        static_cast<unsigned long long>(fc.filter_success),
-        static_cast<unsigned long long>(fc.exact_fallback), topo.stats.root_solves, d.exact_events,
-        d.float_events, d.exact_states, d.float_states, d.events_missing, d.events_extra,
-        d.states_missing, d.states_extra, d.c_vertices_missing, d.c_vertices_extra,
+        static_cast<unsigned long long>(r.filter.filter_success),
+        static_cast<unsigned long long>(r.filter.exact_fallback), r.topo.stats.root_solves,
+        d.exact_events, d.float_events, d.exact_states, d.float_states, d.events_missing,
+        d.events_extra, d.states_missing, d.states_extra, d.c_vertices_missing, d.c_vertices_extra,
         d.c_vertices_moved);
-    std::fflush(stdout);
     for (const std::string& line : d.details)
-      std::fprintf(stderr, "  [%s] %s\n", f.name.c_str(), line.c_str());
+      std::fprintf(stderr, "  [%s] %s\n", name.c_str(), line.c_str());
   }
   return 0;
 }
