@@ -348,7 +348,8 @@ int run(int argc, char** argv) {
         std::error_code ec;
         std::filesystem::create_directories(svg_dir, ec);
         if (ec) throw UsageError("cannot create the directory '" + svg_dir + "': " + ec.message());
-        for (const auto& [name, content] : svgs) write_file(svg_dir + "/" + name, content);
+        for (const auto& [name, content] : svgs)
+          write_file((std::filesystem::path(svg_dir) / name).string(), content);
       }
       std::string dot_svg;
       if (!dot_path.empty()) {
