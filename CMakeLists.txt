@@ -50,6 +50,7 @@ endfunction()
 
 add_subdirectory(kernel)
 add_subdirectory(cspace)
+add_subdirectory(uncertainty)
 add_subdirectory(apps)
 if(FINEPLAN_BUILD_TESTS)
   enable_testing()

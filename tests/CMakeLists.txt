@@ -5,7 +5,7 @@ file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE fineplan::cspace GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE fineplan::uncertainty GTest::gtest GTest::gtest_main)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(${name} PRIVATE
     FINEPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -8,7 +8,7 @@ mapfile -t sources < <(git ls-files '*.cpp' '*.h')
 clang-format --dry-run --Werror "${sources[@]}"
 echo "clang-format: ${#sources[@]} files clean"
 if [ -f build/release/compile_commands.json ]; then
-  mapfile -t tidy < <(git ls-files 'kernel/*.cpp' 'cspace/*.cpp' 'apps/*.cpp' |
+  mapfile -t tidy < <(git ls-files 'kernel/*.cpp' 'cspace/*.cpp' 'uncertainty/*.cpp' 'apps/*.cpp' |
     grep -v -e algebraic.cpp -e convex_pieces.cpp)
   clang-tidy --quiet -p build/release "${tidy[@]}" 2>/dev/null | tee /tmp/fineplan-tidy.log | grep -E 'warning:|error:' | head -50 || true
   if grep -q 'error:' /tmp/fineplan-tidy.log; then echo "clang-tidy: errors"; exit 1; fi
