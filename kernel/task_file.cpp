@@ -457,6 +457,13 @@ void Parser::parse_statics(const YAML::Node& node, Task& task) {
     if (measurement) object.uncertainty.measurement = measurement->value;
     check_edges(object.vertices, shape, owner);
     if (measurement) check_edges(object.vertices, *measurement, owner);
+    // Without a measurement the edges move by eps_a = shape + placement (3.24),
+    // and their normal bound arcsin(2 eps_a / l) (4.27, 4.40) needs 2 eps_a < l.
+    if (!measurement && shape.value > 0 && placement.value > 0) {
+      const Sourced& later = placement.where.line > shape.where.line ? placement : shape;
+      check_edges(object.vertices, Sourced{shape.value + placement.value, later.key, later.where},
+                  owner + " (eps_a = static_shape + static_placement, 3.24)");
+    }
 
     for (std::size_t j = 0; j < task.statics.size(); ++j) {
       if (interiors_overlap(task.statics[j].vertices, object.vertices)) {

@@ -430,16 +430,24 @@ TEST(UncertaintySources, NormalBoundsHoldForDisplacedEdges) {
   EXPECT_GE(ratio * (1 + bottom.sin2), bottom.sin2);
 }
 
-TEST(UncertaintySources, ComposedStaticToleranceMayHaveNoNormalBound) {
-  // Each tolerance alone is below half the 1 mm edge, so the task file accepts
-  // it; their sum eps_a = 0.6 is not (4.27 has no bound): reported, not refused.
-  const Task t = task(R"(
+TEST(UncertaintySources, ComposedStaticToleranceWithoutNormalBound) {
+  // Each tolerance alone is below half the 1 mm edge, but their sum eps_a = 0.6
+  // (3.24) is not, and 4.27 has no bound: the task file refuses it...
+  EXPECT_THROW(parse_task(R"(
 format: 1
 static: [{name: step, vertices: [[0, 0], [1, 0], [1, 5], [0, 5]]}]
 moving: {name: pin, vertices: [[-1, 20], [1, 20], [0, 22]]}
 uncertainty: {static_shape: 0.3, static_placement: 0.3}
-)");
-  const StaticNormalBounds b = static_normal_bounds(t.statics[0]);
+)",
+                          "composed.yaml"),
+               TaskError);
+  // ...and the library reports it for an object built without the parser.
+  StaticObject object;
+  object.name = "step";
+  object.vertices = {{0, 0}, {1, 0}, {1, 5}, {0, 5}};
+  object.uncertainty.shape = q("0.3");
+  object.uncertainty.placement = q("0.3");
+  const StaticNormalBounds b = static_normal_bounds(object);
   EXPECT_TRUE(b.shape[0].exists());
   EXPECT_FALSE(b.composed[0].exists());
   EXPECT_GE(b.composed[0].sin2, 1);
