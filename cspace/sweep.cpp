@@ -16,13 +16,19 @@ Integer floor_of(const Rational& q) {
 Rational sample_between(const OrientationValue& lo, const OrientationValue& hi,
                         bool from_minus_inf) {
   if (from_minus_inf && hi.infinite) return 0;  // the whole circle but t = inf
-  if (from_minus_inf) {
+  // Toward infinity: the integer next to the finite end, chosen exactly so
+  // that it does not depend on how far that end's interval has been refined.
+  if (from_minus_inf) {  // the largest integer < hi
     auto [l, h] = hi.t.bounds(Rational(1));
-    return Rational(floor_of(l) - 1);
+    Integer k = floor_of(l) - 1;
+    while (hi.t.compare(Rational(k + 1)) > 0) ++k;
+    return Rational(k);
   }
-  if (hi.infinite) {
+  if (hi.infinite) {  // the smallest integer > lo
     auto [l, h] = lo.t.bounds(Rational(1));
-    return Rational(floor_of(h) + 1);
+    Integer k = floor_of(h) + 1;
+    while (lo.t.compare(Rational(k - 1)) < 0) --k;
+    return Rational(k);
   }
   return rational_between(lo.t, hi.t);
 }

@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "kernel/certified.h"
+#include "kernel/filter.h"
 
 namespace fineplan {
 namespace {
@@ -95,12 +96,33 @@ struct AlgebraicReal::Impl {
   Root root;
   // Set once is_rational() has decided: the value, or nullopt if irrational.
   std::optional<std::optional<Rational>> rational;
+  // A double interval holding the root (an irrational one), for the filter of
+  // sign_at: set on first use, after refining the isolating interval.
+  std::optional<std::pair<double, double>> box;
 };
+
+namespace {
+
+// The sign of c0 + c1 x + ... over the interval x if the interval evaluation
+// (Horner, rounding toward +inf under protection) decides it.
+template <class Coefficient>
+std::optional<int> filtered_sign(const std::vector<Coefficient>& c,
+                                 const std::pair<double, double>& box) {
+  ProtectRounding protect;
+  const Interval x(box.first, box.second);
+  Interval v(0);
+  for (std::size_t k = c.size(); k-- > 0;) v = v * x + to_interval(Rational(c[k]));
+  if (v.inf() > 0) return 1;
+  if (v.sup() < 0) return -1;
+  return std::nullopt;
+}
+
+}  // namespace
 
 AlgebraicReal::AlgebraicReal() : AlgebraicReal(Rational(0)) {}
 
 AlgebraicReal::AlgebraicReal(const Rational& q)
-    : impl_(std::make_shared<Impl>(Impl{Root(to_bound(q)), std::optional<Rational>(q)})) {}
+    : impl_(std::make_shared<Impl>(Impl{Root(to_bound(q)), std::optional<Rational>(q), {}})) {}
 
 std::vector<AlgebraicReal> AlgebraicReal::real_roots(const std::vector<Integer>& coefficients) {
   std::vector<Integer> c = trimmed(coefficients);
@@ -109,7 +131,7 @@ std::vector<AlgebraicReal> AlgebraicReal::real_roots(const std::vector<Integer>&
   if (c.size() == 1) return out;
   std::vector<std::pair<Root, Kernel::Multiplicity_type>> roots;
   kernel().solve_1_object()(to_polynomial(c), std::back_inserter(roots));
-  for (auto& r : roots) out.push_back(AlgebraicReal(std::make_shared<Impl>(Impl{r.first, {}})));
+  for (auto& r : roots) out.push_back(AlgebraicReal(std::make_shared<Impl>(Impl{r.first, {}, {}})));
   std::sort(out.begin(), out.end(),
             [](const AlgebraicReal& a, const AlgebraicReal& b) { return a.compare(b) < 0; });
   return out;
@@ -152,11 +174,36 @@ int AlgebraicReal::sign_at(const std::vector<Integer>& polynomial) const {
   // collapses the interval to a point, violating the low < high precondition
   // of its next Descartes test (CGAL 5.5.1; caught by the debug build).
   if (auto r = rational_value()) return sgn(evaluate(c, *r));
+  if (auto s = filtered_sign(c, box())) return *s;
   return static_cast<int>(kernel().sign_at_1_object()(to_polynomial(c), impl_->root));
 }
 
 int AlgebraicReal::sign_at(const std::vector<Rational>& polynomial) const {
+  // The interval filter first (on the rational coefficients, saving the
+  // integer conversion); an interval that cannot decide falls back to CGAL.
+  if (!rational_value()) {
+    std::size_t n = polynomial.size();
+    while (n > 0 && polynomial[n - 1] == 0) --n;
+    if (n > 1) {
+      if (auto s = filtered_sign(polynomial, box())) return *s;
+    }
+  }
   return sign_at(integer_multiple(polynomial));
+}
+
+std::pair<double, double> AlgebraicReal::box() const {
+  Impl& m = *impl_;
+  if (!m.box) {
+    // Narrow enough that a polynomial of moderate coefficients evaluates to
+    // an interval that excludes zero unless its value is tiny (a sign too
+    // close to call with doubles is left to CGAL).
+    refine(Rational(1, Integer(1) << 50));
+    const Rational lo =
+        m.root.is_rational() ? from_bound(m.root.rational()) : from_bound(m.root.low());
+    const Rational hi = m.root.is_rational() ? lo : from_bound(m.root.high());
+    m.box = std::pair<double, double>(to_interval(lo).inf(), to_interval(hi).sup());
+  }
+  return *m.box;
 }
 
 int AlgebraicReal::compare(const AlgebraicReal& other) const {

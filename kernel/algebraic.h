@@ -90,6 +90,9 @@ class AlgebraicReal {
 
  private:
   explicit AlgebraicReal(std::shared_ptr<Impl> impl) : impl_(std::move(impl)) {}
+  // Doubles lo <= value <= hi of an irrational value, after one refinement
+  // (the interval filter of sign_at).
+  std::pair<double, double> box() const;
   std::shared_ptr<Impl> impl_;
 };
 
