@@ -81,9 +81,17 @@ TEST_P(SweepFixture, CellSliceEqualsTheCommandLineSlice) {
   }
 }
 
+// Under the sanitizers (ten to thirty times slower) without u_shaped_part,
+// whose 70 slices take minutes there; the release suite runs it.
+#ifdef __SANITIZE_ADDRESS__
+INSTANTIATE_TEST_SUITE_P(Fixtures, SweepFixture,
+                         ::testing::Values("block_corner", "flush_rational", "flush_irrational",
+                                           "phi_180", "vertex_on_vertex"));
+#else
 INSTANTIATE_TEST_SUITE_P(Fixtures, SweepFixture,
                          ::testing::Values("block_corner", "flush_rational", "flush_irrational",
                                            "phi_180", "vertex_on_vertex", "u_shaped_part"));
+#endif
 
 std::vector<std::string> names(const ContactModel& m, const std::vector<int>& ids) {
   std::vector<std::string> out;
