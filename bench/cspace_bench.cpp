@@ -60,6 +60,7 @@
 #define FINEPLAN_CALLGRIND_TOGGLE()
 #endif
 
+#include "bench/ngon_task.h"
 #include "cspace/classify.h"
 #include "cspace/contact_model.h"
 #include "cspace/policy.h"
@@ -91,10 +92,6 @@ class Rng {
   std::mt19937_64 g_;
 };
 
-std::string str(const Rational& q) {
-  return fineplan::to_string(q);
-}
-
 // Concatenation through a stream (GCC 12 warns falsely, -Wrestrict, on
 // chains of std::string operator+ with literals).
 template <class... T>
@@ -104,43 +101,9 @@ std::string cat(const T&... parts) {
   return s.str();
 }
 
-// Vertices of the moving n-gon: rational points on the circle of radius 20,
-// ((1 - s^2) / (1 + s^2), 2 s / (1 + s^2)) * 20 with s a rational near
-// tan(theta_k / 2), theta_k = pi (2k + 1) / n (never pi for even n, so s is
-// finite). The angles increase with k, so the polygon is convex and CCW.
-Polygon moving_ngon(int n) {
-  constexpr long D = 1000;
-  Polygon out;
-  for (int k = 0; k < n; ++k) {
-    const double theta = std::numbers::pi * (2 * k + 1) / n;
-    const Rational s(static_cast<long>(std::lround(std::tan(theta / 2) * D)), D);
-    const Rational s2 = s * s;
-    Rational x = 20 * (1 - s2) / (1 + s2), y = 40 * s / (1 + s2);
-    x.canonicalize();
-    y.canonicalize();
-    out.push_back({x, y});
-  }
-  return out;
-}
-
-// A 160 x 50 block whose top (y = 0) has a 44 mm wide, 30 mm deep
-// rectangular notch, counter-clockwise.
-Polygon notch_block() {
-  const int v[8][2] = {{-80, -50}, {80, -50},  {80, 0},  {22, 0},
-                       {22, -30},  {-22, -30}, {-22, 0}, {-80, 0}};
-  Polygon out;
-  for (const auto& p : v) out.push_back({Rational(p[0]), Rational(p[1])});
-  return out;
-}
-
-std::string polygon_yaml(const Polygon& p) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (i) s += ", ";
-    s += cat("[", str(p[i].x), ", ", str(p[i].y), "]");
-  }
-  return s + "]";
-}
+using bench::moving_ngon;
+using bench::notch_block;
+using bench::polygon_yaml;
 
 std::string task_yaml(int n) {
   std::ostringstream y;

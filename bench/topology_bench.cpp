@@ -49,6 +49,7 @@
 #define FINEPLAN_CALLGRIND_TOGGLE()
 #endif
 
+#include "bench/ngon_task.h"
 #include "cspace/contact_model.h"
 #include "cspace/critical_orientations.h"
 #include "cspace/float_topology.h"
@@ -61,40 +62,9 @@ namespace {
 
 using namespace fineplan;
 
-std::string str(const Rational& q) {
-  return fineplan::to_string(q);
-}
-
-// The moving N-gon and the notch block of bench/cspace_bench.cpp.
-Polygon moving_ngon(int n) {
-  constexpr long D = 1000;
-  Polygon out;
-  for (int k = 0; k < n; ++k) {
-    const double theta = std::numbers::pi * (2 * k + 1) / n;
-    const Rational s(static_cast<long>(std::lround(std::tan(theta / 2) * D)), D);
-    const Rational s2 = s * s;
-    Rational x = 20 * (1 - s2) / (1 + s2), y = 40 * s / (1 + s2);
-    x.canonicalize();
-    y.canonicalize();
-    out.push_back({x, y});
-  }
-  return out;
-}
-Polygon notch_block() {
-  const int v[8][2] = {{-80, -50}, {80, -50},  {80, 0},  {22, 0},
-                       {22, -30},  {-22, -30}, {-22, 0}, {-80, 0}};
-  Polygon out;
-  for (const auto& p : v) out.push_back({Rational(p[0]), Rational(p[1])});
-  return out;
-}
-std::string polygon_yaml(const Polygon& p) {
-  std::ostringstream s;
-  s << "[";
-  for (std::size_t i = 0; i < p.size(); ++i)
-    s << (i ? ", " : "") << "[" << str(p[i].x) << ", " << str(p[i].y) << "]";
-  s << "]";
-  return s.str();
-}
+using bench::moving_ngon;
+using bench::notch_block;
+using bench::polygon_yaml;
 std::string ngon_task(int n) {
   std::ostringstream y;
   y << "format: 1\nstatic:\n  - name: notch\n    vertices: " << polygon_yaml(notch_block())

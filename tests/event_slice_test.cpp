@@ -11,22 +11,18 @@
 #include "cspace/classify.h"
 #include "cspace/json_output.h"
 #include "cspace/slice.h"
+#include "support/fixtures.h"
+#include "support/names.h"
 
 namespace fineplan {
 namespace {
 
-namespace fs = std::filesystem;
-
 ContactModel load(const std::string& name) {
-  fs::path p = name == "block_corner" ? fs::path(FINEPLAN_EXAMPLES) / "block_corner.yaml"
-                                      : fs::path(FINEPLAN_TEST_DATA) / "corpus" / (name + ".yaml");
-  return ContactModel(load_task(p.string()));
+  return ContactModel(load_task(testing_support::fixture_path(name).string()));
 }
 
 std::vector<std::string> names(const ContactModel& m, const std::vector<int>& ids) {
-  std::vector<std::string> out;
-  for (int id : ids) out.push_back(m.contacts()[id].name);
-  return out;
+  return testing_support::contact_names(m, ids);
 }
 
 class EventSliceRational : public ::testing::TestWithParam<std::string> {};

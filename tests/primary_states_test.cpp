@@ -6,17 +6,14 @@
 #include <filesystem>
 
 #include "cspace/primary_states.h"
+#include "support/fixtures.h"
 #include "support/names.h"
 
 namespace fineplan {
 namespace {
 
-namespace fs = std::filesystem;
-
 ContactModel load(const std::string& name) {
-  fs::path p = name == "block_corner" ? fs::path(FINEPLAN_EXAMPLES) / "block_corner.yaml"
-                                      : fs::path(FINEPLAN_TEST_DATA) / "corpus" / (name + ".yaml");
-  return ContactModel(load_task(p.string()));
+  return ContactModel(load_task(testing_support::fixture_path(name).string()));
 }
 
 std::vector<std::string> names(const ContactModel& m, const std::vector<int>& ids) {

@@ -13,16 +13,14 @@
 
 #include "cspace/json_output.h"
 #include "cspace/sweep.h"
+#include "support/fixtures.h"
+#include "support/names.h"
 
 namespace fineplan {
 namespace {
 
-namespace fs = std::filesystem;
-
 ContactModel load(const std::string& name) {
-  fs::path p = name == "block_corner" ? fs::path(FINEPLAN_EXAMPLES) / "block_corner.yaml"
-                                      : fs::path(FINEPLAN_TEST_DATA) / "corpus" / (name + ".yaml");
-  return ContactModel(load_task(p.string()));
+  return ContactModel(load_task(testing_support::fixture_path(name).string()));
 }
 
 int compare_sample(const Orientation& s, const OrientationValue& v) {
@@ -64,9 +62,7 @@ TEST_P(SweepFixture, CellsAndEventsCoverTheWindow) {
 TEST_P(SweepFixture, CellSliceEqualsTheCommandLineSlice) {
   ContactModel model = load(GetParam());
   Sweep s = sweep(model);
-  fs::path task = GetParam() == "block_corner"
-                      ? fs::path(FINEPLAN_EXAMPLES) / "block_corner.yaml"
-                      : fs::path(FINEPLAN_TEST_DATA) / "corpus" / (GetParam() + ".yaml");
+  const std::filesystem::path task = testing_support::fixture_path(GetParam());
   for (std::size_t i = 0; i < s.cells.size(); i += std::max<std::size_t>(1, s.cells.size() / 4)) {
     const Cell& c = s.cells[i];
     std::string cmd = std::string(FINEPLAN_BINARY_DIR) + "/apps/fineplan slice " + task.string() +
@@ -94,9 +90,7 @@ INSTANTIATE_TEST_SUITE_P(Fixtures, SweepFixture,
 #endif
 
 std::vector<std::string> names(const ContactModel& m, const std::vector<int>& ids) {
-  std::vector<std::string> out;
-  for (int id : ids) out.push_back(m.contacts()[id].name);
-  return out;
+  return testing_support::contact_names(m, ids);
 }
 
 // The block's bottom is flush with the floor only at t = 0: there the event

@@ -38,6 +38,13 @@ inline std::ostream& operator<<(std::ostream& out, const Fixture& f) {
   return out << f.name;
 }
 
+// The task file of a fixture by name: block_corner is the default task in
+// examples/, every other name a corpus task.
+inline std::filesystem::path fixture_path(const std::string& name) {
+  if (name == "block_corner") return std::filesystem::path(FINEPLAN_EXAMPLES) / "block_corner.yaml";
+  return kCorpus / (name + ".yaml");
+}
+
 // Sorted by name.
 inline std::vector<Fixture> fixtures() {
   std::vector<Fixture> out;
