@@ -171,7 +171,7 @@ class Parser {
 
   std::string file_;
   // Where the global uncertainty entries were written (key path, location).
-  Sourced moving_shape_, static_shape_, static_placement_;
+  Sourced moving_shape_, moving_feeder_, static_shape_, static_placement_;
   std::optional<Sourced> static_measurement_;
 };
 
@@ -354,7 +354,7 @@ void Parser::parse_uncertainty(const YAML::Node& node, Task& task) {
     if (f.name == "moving_shape") {
       moving_shape_ = scalar(u.moving_shape);
     } else if (f.name == "moving_feeder") {
-      scalar(u.moving_feeder);
+      moving_feeder_ = scalar(u.moving_feeder);
     } else if (f.name == "grasp_slip") {
       scalar(u.grasp_slip);
     } else if (f.name == "grasp_slip_angle") {
@@ -396,6 +396,22 @@ void Parser::parse_moving(const YAML::Node& node, Task& task) {
                                  "the moving part " + in_quotes(task.moving.name));
   check_edges(task.moving.vertices, moving_shape_,
               "the moving part " + in_quotes(task.moving.name));
+  // (3.15) the feeder's orientation deviation arcsin(2 eps_pp / d_M), d_M the
+  // largest distance between two vertices of the part.
+  if (moving_feeder_.value > 0) {
+    Rational d2(0);
+    const Polygon& p = task.moving.vertices;
+    for (const Point2& a : p)
+      for (const Point2& b : p) d2 = std::max(d2, squared_distance(a, b));
+    if (4 * moving_feeder_.value * moving_feeder_.value >= d2)
+      fail(moving_feeder_.where, moving_feeder_.key,
+           "2 * " + to_decimal(moving_feeder_.value, 12) +
+               " mm is not shorter than the largest distance between two vertices of the moving "
+               "part, which " +
+               describe_length(d2) +
+               " (the orientation bound arcsin(2 eps_pp / d_M) of 3.15 does not exist)",
+           "make the feeder tolerance smaller than half the part's largest vertex distance");
+  }
 }
 
 void Parser::parse_statics(const YAML::Node& node, Task& task) {
