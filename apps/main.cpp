@@ -23,6 +23,9 @@
 #include "cspace/topology.h"
 #include "cspace/topology_output.h"
 #include "cspace/validate.h"
+#include "uncertainty/envelope.h"
+#include "uncertainty/envelope_output.h"
+#include "uncertainty/partition.h"
 
 extern char** environ;
 
@@ -149,6 +152,138 @@ nlohmann::json poly_json(const QPoly& p) {
   return out;
 }
 
+struct UncertaintyArgs {
+  std::string task, json, svg_dir, slack, contact;
+  std::vector<std::string> at;
+  std::array<std::string, 6> config;  // X1 Y1 PHI1 X2 Y2 PHI2 (member / partition: the first 3)
+};
+
+// The topology and both envelopes of a task, with a progress bar.
+struct EnvelopeRun {
+  Topology topo;
+  Envelopes cu, cur;
+};
+EnvelopeRun envelope_run(const ContactModel& model, const std::string& slack_text) {
+  Rational slack = default_envelope_slack(model.task());
+  if (!slack_text.empty()) {
+    slack = number_arg(slack_text, "--slack");
+    if (sign(slack) <= 0) throw UsageError("--slack must be positive, e.g. 1/100000");
+  }
+  EnvelopeRun run;
+  {
+    Progress bar("fineplan: contact-space slices");
+    run.topo = topology(model, [&](std::size_t d, std::size_t t) { bar(d, t); });
+  }
+  run.cu = envelopes(model, run.topo, Variant::CU, slack);
+  run.cur = envelopes(model, run.topo, Variant::CUr, slack);
+  return run;
+}
+
+int run_uncertainty(const std::string& command, const UncertaintyArgs& a) {
+  if (command == "member" || command == "partition") {
+    Rational x = number_arg(a.config[0], "X"), y = number_arg(a.config[1], "Y");
+    Orientation phi = orientation_arg(a.config[2]);
+    ContactModel model = load_model(a.task);
+    int id = command == "member" ? contact_arg(model, a.contact) : -1;
+    check_in_window(model, phi, "PHI");
+    EnvelopeRun run = envelope_run(model, "");
+    if (command == "member") {
+      const std::size_t k = static_cast<std::size_t>(id);
+      std::cout << nlohmann::json{{"CU", envelope_contains(model, run.cu.contacts[k], x, y, phi)},
+                                  {"CUr", envelope_contains(model, run.cur.contacts[k], x, y, phi)},
+                                  {"orientation", orientation_json(phi)}}
+                       .dump()
+                << "\n";
+      return 0;
+    }
+    PartitionResult p = partition(model, run.cu, x, y, phi);
+    nlohmann::json names = nlohmann::json::array();
+    for (int c : p.contacts) names.push_back(model.contacts()[static_cast<std::size_t>(c)].name);
+    std::cout << nlohmann::json{{"part", to_string(p.part)},
+                                {"contacts", names},
+                                {"nominal", to_string(p.nominal)},
+                                {"orientation", orientation_json(phi)}}
+                     .dump()
+              << "\n";
+    return 0;
+  }
+  if (command == "motion") {
+    Rational x1 = number_arg(a.config[0], "X1"), y1 = number_arg(a.config[1], "Y1");
+    Orientation phi1 = orientation_arg(a.config[2]);
+    Rational x2 = number_arg(a.config[3], "X2"), y2 = number_arg(a.config[4], "Y2");
+    Orientation phi2 = orientation_arg(a.config[5]);
+    ContactModel model = load_model(a.task);
+    check_in_window(model, phi1, "PHI1");
+    check_in_window(model, phi2, "PHI2");
+    EnvelopeRun run = envelope_run(model, "");
+    MotionResult m = motion(model, run.cu, x1, y1, phi1, x2, y2, phi2);
+    if (!m.fine && m.nominal == ConfigClass::Obstacle)
+      throw UsageError(
+          "the path lies in CiI (certainly inside a static object) and meets no CU; "
+          "choose configurations outside the obstacles");
+    nlohmann::json out{{"kind", m.fine ? "fine" : "gross"},
+                       {"certified", m.certified},
+                       {"pieces", m.pieces},
+                       {"from", {to_string(x1), to_string(y1), orientation_json(phi1)}},
+                       {"to", {to_string(x2), to_string(y2), orientation_json(phi2)}}};
+    if (m.contact >= 0) {
+      out["contact"] = model.contacts()[static_cast<std::size_t>(m.contact)].name;
+      if (phi1 != phi2) out["at_s"] = to_string(m.at);
+    }
+    std::cout << out.dump() << "\n";
+    return 0;
+  }
+  // uncertainty
+  ContactModel model = load_model(a.task);
+  std::optional<PictureOptions> at;
+  if (!a.at.empty()) {
+    at = PictureOptions{number_arg(a.at[0], "--at X"), number_arg(a.at[1], "--at Y"),
+                        orientation_arg(a.at[2])};
+  } else if (model.task().goal && model.task().goal->configuration) {
+    const Configuration& g = *model.task().goal->configuration;
+    at = PictureOptions{g.x, g.y, g.phi};
+  } else if (model.task().start) {
+    const Configuration& g = *model.task().start;
+    at = PictureOptions{g.x, g.y, g.phi};
+  }
+  if (!a.svg_dir.empty() && !at)
+    throw UsageError(
+        "--svg needs a configuration to draw at: give --at X Y PHI (the task has no "
+        "goal or start configuration)");
+  auto t0 = std::chrono::steady_clock::now();
+  EnvelopeRun run = envelope_run(model, a.slack);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::string json =
+      nlohmann::json{{"CU", envelopes_json(model, run.cu)}, {"CUr", envelopes_json(model, run.cur)}}
+          .dump(1) +
+      "\n";
+  std::vector<std::pair<std::string, std::string>> pictures;
+  if (!a.svg_dir.empty()) pictures = envelope_pictures(model, run.cu, *at);
+  if (!a.svg_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(a.svg_dir, ec);
+    if (ec) throw UsageError("cannot create the directory '" + a.svg_dir + "': " + ec.message());
+    for (const auto& [name, content] : pictures)
+      write_file((std::filesystem::path(a.svg_dir) / name).string(), content);
+  }
+  std::ostream& human = a.json.empty() ? std::cerr : std::cout;
+  if (a.json.empty()) {
+    std::cout << json;
+  } else {
+    write_file(a.json, json);
+  }
+  human << envelopes_table(model, run.cu, run.cur);
+  char line[128];
+  std::snprintf(line, sizeof line, "topology and envelopes: %.2f s\n", seconds);
+  human << line;
+  std::string wrote = a.json;
+  if (!a.svg_dir.empty())
+    wrote += (wrote.empty() ? "" : ", ") + std::to_string(pictures.size()) + " pictures in " +
+             a.svg_dir + "/";
+  if (!wrote.empty()) human << "wrote: " << wrote << "\n";
+  return 0;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"fineplan: exact fine-motion planning under uncertainty (Suarez 1993)", "fineplan"};
   app.require_subcommand(1);
@@ -206,7 +341,44 @@ int run(int argc, char** argv) {
   curve_cmd->add_option("CONTACT1", c1, "a basic contact, e.g. v0/corner.e2")->required();
   curve_cmd->add_option("CONTACT2", c2, "another one")->required();
 
-  for (auto* sub : {classify_cmd, slice_cmd, cspace_cmd, locate_cmd, range_cmd, curve_cmd})
+  std::string slack_text, contact_name, x2s, y2s, phi2b;
+  std::vector<std::string> picture_at;
+  auto* uncertainty_cmd = app.add_subcommand(
+      "uncertainty", "the composed uncertainty and every contact's envelopes CU and CUr");
+  uncertainty_cmd->add_option("TASK", task_path, "task file, or 'default'")->required();
+  uncertainty_cmd->add_option("--json", json_path,
+                              "write the JSON here instead of standard output");
+  uncertainty_cmd->add_option("--svg", svg_dir,
+                              "draw Uv, Ul, the cuts, sections and the partition here");
+  uncertainty_cmd
+      ->add_option("--at", picture_at, "draw at the configuration X Y PHI (default: the goal)")
+      ->expected(3);
+  uncertainty_cmd->add_option(
+      "--slack", slack_text, "certified rounding slack in mm (default: 1% of the least tolerance)");
+  auto* member_cmd = app.add_subcommand("member", "is a configuration in a contact's CU and CUr?");
+  member_cmd->add_option("TASK", task_path, "task file, or 'default'")->required();
+  member_cmd->add_option("CONTACT", contact_name, "a basic contact, e.g. v0/corner.e2")->required();
+  member_cmd->add_option("X", xs, "x (mm), exact: 12.5, -7/3")->required();
+  member_cmd->add_option("Y", ys, "y (mm)")->required();
+  member_cmd->add_option("PHI", phis, "degrees, or t=P/Q, t=inf")->required();
+  auto* partition_cmd =
+      app.add_subcommand("partition", "CcI / CiI / ClI of a configuration (4.56-4.58)");
+  partition_cmd->add_option("TASK", task_path, "task file, or 'default'")->required();
+  partition_cmd->add_option("X", xs, "x (mm), exact: 12.5, -7/3")->required();
+  partition_cmd->add_option("Y", ys, "y (mm)")->required();
+  partition_cmd->add_option("PHI", phis, "degrees, or t=P/Q, t=inf")->required();
+  auto* motion_cmd = app.add_subcommand(
+      "motion",
+      "fine or gross (definitions 4.1-4.2): the straight path between two configurations");
+  motion_cmd->add_option("TASK", task_path, "task file, or 'default'")->required();
+  motion_cmd->add_option("X1", xs, "start x (mm)")->required();
+  motion_cmd->add_option("Y1", ys, "start y (mm)")->required();
+  motion_cmd->add_option("PHI1", phis, "start orientation")->required();
+  motion_cmd->add_option("X2", x2s, "end x (mm)")->required();
+  motion_cmd->add_option("Y2", y2s, "end y (mm)")->required();
+  motion_cmd->add_option("PHI2", phi2b, "end orientation")->required();
+  for (auto* sub : {classify_cmd, slice_cmd, cspace_cmd, locate_cmd, range_cmd, curve_cmd,
+                    uncertainty_cmd, member_cmd, partition_cmd, motion_cmd})
     sub->positionals_at_end(false);
   try {
     app.parse(argc, argv);
@@ -277,6 +449,18 @@ int run(int argc, char** argv) {
     return 0;
   }
   if constexpr (Policy::exact) {
+    if (*uncertainty_cmd || *member_cmd || *partition_cmd || *motion_cmd)
+      return run_uncertainty(*uncertainty_cmd ? "uncertainty"
+                             : *member_cmd    ? "member"
+                             : *partition_cmd ? "partition"
+                                              : "motion",
+                             UncertaintyArgs{task_path,
+                                             json_path,
+                                             svg_dir,
+                                             slack_text,
+                                             contact_name,
+                                             picture_at,
+                                             {xs, ys, phis, x2s, y2s, phi2b}});
     if (*locate_cmd) {
       Rational x = number_arg(xs, "X"), y = number_arg(ys, "Y");
       Orientation phi = orientation_arg(phis);
@@ -412,8 +596,11 @@ int run(int argc, char** argv) {
             << topo.adjacency.size() << " adjacencies\n";
       return 0;
     }
-    if (*locate_cmd || *range_cmd)
-      throw UsageError("locate and range are queries of the exact build; use 'fineplan'");
+    if (*locate_cmd || *range_cmd || *uncertainty_cmd || *member_cmd || *partition_cmd ||
+        *motion_cmd)
+      throw UsageError(
+          "locate, range, uncertainty, member, partition and motion are queries of "
+          "the exact build; use 'fineplan'");
   }
   return 2;
 }

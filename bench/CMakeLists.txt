@@ -21,3 +21,12 @@ target_compile_options(fineplan_topology_bench PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(fineplan_topology_bench PRIVATE
   FINEPLAN_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
   FINEPLAN_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+
+# The position envelopes (issue 4; bench/RESULTS.md "Envelopes"):
+#   <dir>/bench/fineplan_envelope_bench [benchmark flags]
+add_executable(fineplan_envelope_bench envelope_bench.cpp)
+target_link_libraries(fineplan_envelope_bench PRIVATE fineplan::uncertainty benchmark::benchmark)
+target_compile_options(fineplan_envelope_bench PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(fineplan_envelope_bench PRIVATE
+  FINEPLAN_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+  FINEPLAN_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")

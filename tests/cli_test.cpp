@@ -285,4 +285,91 @@ TEST(Cli, FloatCspaceHasTheSameStatesOnTheDefaultTask) {
   EXPECT_EQ(e["critical_orientations"].size(), f["critical_orientations"].size());
 }
 
+TEST(Cli, UncertaintyWritesJsonAndPictures) {
+  fs::path d = temp_dir();
+  Outcome r = run("fineplan", "uncertainty default --json " + (d / "u.json").string() + " --svg " +
+                                  (d / "svg").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("eps_prpgv (3.41) 0.4"), std::string::npos) << r.out;
+  std::ifstream f(d / "u.json");
+  auto j = nlohmann::json::parse(f);
+  ASSERT_TRUE(j.contains("CU") && j.contains("CUr"));
+  EXPECT_EQ(j["CU"]["contacts"].size(), 48u);
+  EXPECT_EQ(j["CU"]["sources"]["moving"]["eps_prpgv"], "2/5");
+  for (const auto& c : j["CU"]["contacts"]) {
+    EXPECT_EQ(c["r"], "11/20") << c["name"];  // eps_prpgv 0.4 + eps_a 0.15
+    EXPECT_TRUE(c.contains("cells") && c.contains("spans") && c.contains("slack"));
+  }
+  for (const char* name : {"partition.svg", "partition_zoom.svg", "cut_v0_corner.e2.svg",
+                           "section_v0_corner.e2.svg", "uv_b0.svg", "ul_e0.svg"}) {
+    std::ifstream svg(d / "svg" / name);
+    std::string head(4, ' ');
+    svg.read(head.data(), 4);
+    EXPECT_EQ(head, "<svg") << name;
+  }
+  fs::remove_all(d);
+}
+
+TEST(Cli, MemberSeparatesCuFromCur) {
+  // Above the floor at the goal: CU reaches 0.55 + 50 sin(0.2 deg) ~ 0.7245 mm,
+  // CUr 0.5 + 50 sin(0.15 deg) ~ 0.6309 mm.
+  auto member = [](const std::string& y) {
+    Outcome r = run("fineplan", "member default v0/corner.e2 50 " + y + " 0");
+    EXPECT_EQ(r.status, 0) << r.out;
+    return nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  };
+  auto in = member("25");
+  EXPECT_TRUE(in["CU"]);
+  EXPECT_TRUE(in["CUr"]);
+  auto mid = member("25.7");
+  EXPECT_TRUE(mid["CU"]);
+  EXPECT_FALSE(mid["CUr"]);
+  auto out = member("25.8");
+  EXPECT_FALSE(out["CU"]);
+  EXPECT_FALSE(out["CUr"]);
+  Outcome bad = run("fineplan", "member default v9/corner.e2 50 25 0");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("is not a basic contact"), std::string::npos) << bad.out;
+  Outcome flt = run("fineplan-float", "member default v0/corner.e2 50 25 0");
+  EXPECT_EQ(flt.status, 2) << flt.out;
+}
+
+TEST(Cli, PartitionOfThreeConfigurations) {
+  auto part = [](const std::string& args) {
+    Outcome r = run("fineplan", "partition default " + args);
+    EXPECT_EQ(r.status, 0) << r.out;
+    return nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  };
+  auto goal = part("50 25 0");
+  EXPECT_EQ(goal["part"], "CcI");
+  for (const char* c : {"e0/corner.v3", "e3/corner.v3", "v0/corner.e2", "v0/corner.e3",
+                        "v1/corner.e2", "v3/corner.e3"}) {
+    EXPECT_NE(std::find(goal["contacts"].begin(), goal["contacts"].end(), c),
+              goal["contacts"].end())
+        << c;
+  }
+  auto free = part("150 150 0");
+  EXPECT_EQ(free["part"], "ClI");
+  EXPECT_TRUE(free["contacts"].empty());
+  auto inside = part("10 10 0");
+  EXPECT_EQ(inside["part"], "CiI");
+  Outcome outside = run("fineplan", "partition default 50 25 70");
+  EXPECT_EQ(outside.status, 2) << outside.out;
+}
+
+TEST(Cli, MotionFineAndGross) {
+  auto kind = [](const std::string& args) {
+    Outcome r = run("fineplan", "motion default " + args);
+    EXPECT_EQ(r.status, 0) << r.out;
+    return nlohmann::json::parse(r.out.substr(r.out.find('{')))["kind"];
+  };
+  EXPECT_EQ(kind("50 40 0 50 25 0"), "fine");
+  EXPECT_EQ(kind("120 100 0 130 90 0"), "gross");
+  EXPECT_EQ(kind("120 100 -10 130 90 10"), "gross");
+  EXPECT_EQ(kind("52 27 -5 50 25 0"), "fine");
+  Outcome deep = run("fineplan", "motion default -20 -20 0 -21 -20 0");
+  EXPECT_EQ(deep.status, 2) << deep.out;
+  EXPECT_NE(deep.out.find("CiI"), std::string::npos) << deep.out;
+}
+
 }  // namespace

@@ -2,15 +2,17 @@
 # The main job: build (release, exact arithmetic) and compute the certified
 # contact-space topology of the embedded default task (examples/block_corner.yaml)
 # over its orientation window — critical orientations, cells, primary states,
-# G-Nom — with pictures, into out/.
+# G-Nom — with pictures, and the uncertainty envelopes of every contact, into out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release -j"$(nproc)"
-rm -rf out/cspace
+rm -rf out/cspace out/uncertainty
 mkdir -p out
 build/release/apps/fineplan cspace default --json out/cspace.json --svg out/cspace --dot out/gnom.dot
 echo "where the goal (50, 25, 0) lies:"
 build/release/apps/fineplan locate default 50 25 0
-echo "fineplan: topology in out/cspace.json; G-Nom in out/gnom.svg; slices in out/cspace/"
+build/release/apps/fineplan uncertainty default --json out/uncertainty.json --svg out/uncertainty
+echo "fineplan: topology in out/cspace.json; G-Nom in out/gnom.svg; slices in out/cspace/;"
+echo "          envelopes in out/uncertainty.json; pictures in out/uncertainty/"
