@@ -244,6 +244,16 @@ std::pair<double, double> static_normal(const ContactModel& model, int k, double
   return {-(std::cos(phi) * mx - std::sin(phi) * my), -(std::sin(phi) * mx + std::cos(phi) * my)};
 }
 
+// A point of the static feature of a contact: the start of its edge (type
+// 1) or its vertex (type 2).
+std::pair<double, double> static_point(const ContactModel& model, int k) {
+  const BasicContact& c = model.contacts()[static_cast<std::size_t>(k)];
+  const Point2& a = model.task()
+                        .statics[static_cast<std::size_t>(c.object)]
+                        .vertices[static_cast<std::size_t>(c.fixed)];
+  return {a.x.get_d(), a.y.get_d()};
+}
+
 double sqrt_up(const Rational& x) {
   return std::nextafter(std::sqrt(x.get_d()), HUGE_VAL) * (1 + 1e-15);
 }
@@ -374,13 +384,26 @@ Envelopes envelopes(const ContactModel& model, const Topology& topo, Variant var
         }
         for (const PrimaryState& t : states) {
           if (!meets_end(t, v, minus_inf)) continue;
-          std::vector<std::pair<double, double>> normals;
-          for (int k : t.contacts) normals.push_back(static_normal(model, k, phi));
+          std::vector<std::pair<double, double>> normals, points;
+          for (int k : t.contacts) {
+            normals.push_back(static_normal(model, k, phi));
+            points.push_back(static_point(model, k));
+          }
           for (std::size_t a = 0; a < normals.size(); ++a)
             for (std::size_t b = a + 1; b < normals.size(); ++b) {
               auto [ax, ay] = normals[a];
               auto [bx, by] = normals[b];
-              if (ax * bx + ay * by <= -(1 - 1e-9) * std::hypot(ax, ay) * std::hypot(bx, by))
+              const double na = std::hypot(ax, ay), nb = std::hypot(bx, by);
+              if (ax * bx + ay * by > -(1 - 1e-9) * na * nb) continue;
+              // Opposite walls, not one line touched from both sides (two
+              // collinear faces meeting at a vertex): the contact points lie
+              // apart along the normal.
+              const double sep = std::abs(ax * (points[b].first - points[a].first) +
+                                          ay * (points[b].second - points[a].second)) /
+                                 na;
+              const double scale = 1 + std::hypot(points[a].first, points[a].second) +
+                                   std::hypot(points[b].first, points[b].second);
+              if (sep > 1e-9 * scale)
                 return model.contacts()[static_cast<std::size_t>(t.contacts[a])].name + " and " +
                        model.contacts()[static_cast<std::size_t>(t.contacts[b])].name;
             }
