@@ -27,7 +27,9 @@
 // the full tolerances. A directed case builds one miss by hand (a span end
 // made by an edge next to l_a or l_b). With every tolerance zero, the envelope
 // is the C-surface patch itself: nominal contacts are inside, points off the
-// C-surface outside.
+// C-surface outside. Tightness on the same fixtures: points of every cut's
+// boundary are realizable within r + slack, and points 1e-6 mm beyond it are
+// not (tests/support/envelope_reference.h).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -52,6 +54,7 @@
 #include "kernel/certified.h"
 #include "kernel/orientation.h"
 #include "kernel/task.h"
+#include "tests/support/envelope_reference.h"
 #include "tests/support/fixtures.h"
 #include "tests/support/rationals.h"
 #include "uncertainty/envelope.h"
@@ -746,6 +749,21 @@ TEST_P(Containment, RealContactsLieInTheirEnvelopes) {
   EXPECT_GT(n.draws, 0);
   EXPECT_GT(n.member_real, 0) << "no sampled member is a real contact";
 
+  // Tightness (tests/support/envelope_reference.h): boundary points of every
+  // cut realizable within r + slack, points 1e-6 mm further out not.
+  double reach = 10;
+  for (const StaticObject& o : nominal.statics)
+    for (const Point2& v : o.vertices)
+      reach = std::max(reach, std::hypot(v.x.get_d(), v.y.get_d()));
+  for (const Point2& v : nominal.moving.vertices)
+    reach = std::max(reach, std::hypot(v.x.get_d(), v.y.get_d()));
+  const testing_support::Tightness tight = testing_support::check_tightness(
+      *setup.model, setup.cu, 8 * reach, seed_of(f.name) + 1, kSanitized ? 1 : 3);
+  EXPECT_GT(tight.checked, static_cast<int>(setup.cu.contacts.size()));
+  EXPECT_EQ(tight.inside_too_far, 0) << f.name << ": boundary points without a witness";
+  EXPECT_EQ(tight.outside_witness, 0) << f.name << ": points beyond the boundary with a witness";
+  RecordProperty("tightness_points", tight.checked);
+
   const ZeroCounts z = zero_tolerance_check(nominal, setup.topo, kSanitized ? 200 : 2000, 20260302);
   for (const std::string& r : z.failures) ADD_FAILURE() << r;
   EXPECT_GT(z.contacts, 0);
@@ -775,7 +793,8 @@ TEST_P(Containment, RealContactsLieInTheirEnvelopes) {
             << n.deepest << " of the extension); draws " << seconds << " s (topology "
             << setup.topology_seconds << " s, envelopes " << setup.envelope_seconds
             << " s); zero tolerance: " << z.contacts << " contacts inside " << z.inside << ", "
-            << z.off << " off-surface points outside " << z.off_outside << "\n";
+            << z.off << " off-surface points outside " << z.off_outside
+            << "; tightness: " << tight.checked << " boundary points\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, Containment, ::testing::ValuesIn(containment_fixtures()),
