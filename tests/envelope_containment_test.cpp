@@ -21,7 +21,7 @@
 // extension (to show that the draws are real contacts, and how deep into the
 // extensions real contacts reach). Blocks of 16 draws share a contact and a
 // world (the real model is the costly part); 10^5 draws per fixture, fewer
-// when they take more than 15 s (the count is printed and recorded).
+// when they take more than 60 s (the count is printed and recorded).
 //
 // The check can fail: envelopes built with the tolerances halved miss draws of
 // the full tolerances. A directed case builds one miss by hand (a span end
@@ -88,7 +88,7 @@ constexpr bool kSanitized = false;
 // fewer draws when they do not fit, the number is reported; no limit under
 // the sanitizers).
 constexpr long kDraws = kSanitized ? 2000 : 100000;
-constexpr double kSeconds = kSanitized ? 0 : 15;
+constexpr double kSeconds = kSanitized ? 0 : 60;
 
 // ---------------------------------------------------------------------------
 // Exact geometry.
