@@ -81,6 +81,16 @@ void write_file(const std::string& path, const std::string& content) {
   std::filesystem::rename(tmp, path);
 }
 
+// Writes each (name, content) into the directory, creating it first.
+void write_files_into(const std::string& dir,
+                      const std::vector<std::pair<std::string, std::string>>& files) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw UsageError("cannot create the directory '" + dir + "': " + ec.message());
+  for (const auto& [name, content] : files)
+    write_file((std::filesystem::path(dir) / name).string(), content);
+}
+
 // A progress bar on standard error for runs longer than a second: redrawn in
 // place on a terminal, a line every five seconds otherwise.
 class Progress {
@@ -258,13 +268,9 @@ int run_uncertainty(const std::string& command, const UncertaintyArgs& a) {
           .dump(1) +
       "\n";
   std::vector<std::pair<std::string, std::string>> pictures;
-  if (!a.svg_dir.empty()) pictures = envelope_pictures(model, run.cu, *at);
   if (!a.svg_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(a.svg_dir, ec);
-    if (ec) throw UsageError("cannot create the directory '" + a.svg_dir + "': " + ec.message());
-    for (const auto& [name, content] : pictures)
-      write_file((std::filesystem::path(a.svg_dir) / name).string(), content);
+    pictures = envelope_pictures(model, run.cu, *at);
+    write_files_into(a.svg_dir, pictures);
   }
   std::ostream& human = a.json.empty() ? std::cerr : std::cout;
   if (a.json.empty()) {
@@ -528,13 +534,7 @@ int run(int argc, char** argv) {
         }
       }
       std::string dot = dot_path.empty() ? std::string() : gnom_dot(model, topo);
-      if (!svg_dir.empty()) {
-        std::error_code ec;
-        std::filesystem::create_directories(svg_dir, ec);
-        if (ec) throw UsageError("cannot create the directory '" + svg_dir + "': " + ec.message());
-        for (const auto& [name, content] : svgs)
-          write_file((std::filesystem::path(svg_dir) / name).string(), content);
-      }
+      if (!svg_dir.empty()) write_files_into(svg_dir, svgs);
       std::string dot_svg;
       if (!dot_path.empty()) {
         write_file(dot_path, dot);

@@ -67,7 +67,9 @@ TEST(SweptArc, SignPlusSqrtAgreesWithLongDouble) {
       ++checked;
     } else {
       // Exact zero only when a^2 = b^2 d with opposite signs (or both zero).
-      if (s == 0) EXPECT_EQ(a * a, b * b * d);
+      if (s == 0) {
+        EXPECT_EQ(a * a, b * b * d);
+      }
     }
   }
   EXPECT_GT(checked, 19000);
@@ -410,9 +412,15 @@ TEST(Partition, AgreesWithMembershipAndNominalClass) {
       if (envelope_contains(d.model, e, x, y, phi)) members.push_back(e.contact);
     d.model.sort_by_name(members);
     EXPECT_EQ(p.contacts, members);
-    if (cl.kind == ConfigClass::Contact) EXPECT_EQ(p.part, Part::CcI);
-    if (p.part == Part::ClI) EXPECT_EQ(cl.kind, ConfigClass::Free);
-    if (p.part == Part::CiI) EXPECT_EQ(cl.kind, ConfigClass::Obstacle);
+    if (cl.kind == ConfigClass::Contact) {
+      EXPECT_EQ(p.part, Part::CcI);
+    }
+    if (p.part == Part::ClI) {
+      EXPECT_EQ(cl.kind, ConfigClass::Free);
+    }
+    if (p.part == Part::CiI) {
+      EXPECT_EQ(cl.kind, ConfigClass::Obstacle);
+    }
     // Every contact occurring nominally is among the CU members.
     for (int c : cl.contacts)
       EXPECT_NE(std::find(members.begin(), members.end(), c), members.end());
@@ -449,8 +457,12 @@ TEST(Motion, AgreesWithMembershipAlongThePath) {
         sampled_in =
             sampled_in || envelope_contains(d.model, e, x1 + s * (x2 - x1), y1 + s * (y2 - y1), o);
     }
-    if (sampled_in) EXPECT_TRUE(m.fine) << k;
-    if (!m.fine) EXPECT_FALSE(sampled_in) << k;
+    if (sampled_in) {
+      EXPECT_TRUE(m.fine) << k;
+    }
+    if (!m.fine) {
+      EXPECT_FALSE(sampled_in) << k;
+    }
     (m.fine ? fine : gross) += 1;
     EXPECT_TRUE(m.certified) << k;
   }

@@ -294,6 +294,8 @@ Envelopes envelopes(const ContactModel& model, const Topology& topo, Variant var
   for (const Point2& b : task.moving.vertices)
     reach2 = std::max(reach2, Rational(b.x * b.x + b.y * b.y));
   Rational reach = Rational(static_cast<long>(std::ceil(sqrt_up(reach2)))) + 1;
+  // ε_prpgv is exact (a sum), whatever the slack: a first, coarse call gives
+  // it, the angle slack follows, and the sources are certified to that.
   out.sources = position_uncertainty(task, variant, slack / (8 * reach));
   const Rational angle_slack = slack / (8 * (reach + out.sources.moving.eps_prpgv + 2));
   out.sources = position_uncertainty(task, variant, angle_slack);
@@ -336,8 +338,7 @@ Envelopes envelopes(const ContactModel& model, const Topology& topo, Variant var
     }
     // Spans: every primary state that contains the contact.
     for (const PrimaryState& s : states) {
-      if (!std::binary_search(s.contacts.begin(), s.contacts.end(), env.contact) &&
-          std::find(s.contacts.begin(), s.contacts.end(), env.contact) == s.contacts.end())
+      if (std::find(s.contacts.begin(), s.contacts.end(), env.contact) == s.contacts.end())
         continue;
       bool duplicate = false;
       for (const EnvelopeSpan& e : env.spans) {
@@ -351,8 +352,6 @@ Envelopes envelopes(const ContactModel& model, const Topology& topo, Variant var
       EnvelopeSpan span;
       span.state = s.id;
       span.whole = s.whole_circle;
-      span.lo.nominal = outer_turn(s.lo, true, s.lo_from_minus_infinity);
-      span.hi.nominal = outer_turn(s.hi, false);
       // The states that contain the contact and meet the end v (minus_inf: the
       // end at t = -inf, phi = -180 deg).
       auto meets_end = [&](const PrimaryState& t, const OrientationValue& v, bool minus_inf) {

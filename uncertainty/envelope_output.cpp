@@ -184,12 +184,8 @@ const char* palette(std::size_t k) {
 nlohmann::json turn_json(const Turn& t) {
   if (sign(t.w) == 0) return {{"t", "inf"}, {"deg", "180"}};
   Rational tv = t.u / t.w;
-  Point2 d = t.direction();
-  std::string deg = "0";
-  if (!(sign(d.y) == 0 && sign(d.x) > 0)) {
-    RationalBounds b = atan2_degrees_bounds(d.y, d.x, fine_slack());
-    deg = common_decimal(b.lo, b.hi, 30).value_or(to_decimal(b.lo, 30));
-  }
+  RationalBounds b = degrees_bounds(t, fine_slack());
+  std::string deg = common_decimal(b.lo, b.hi, 30).value_or(to_decimal(b.lo, 30));
   return {{"t", to_string(tv)}, {"deg", deg}};
 }
 

@@ -10,11 +10,7 @@ namespace {
 
 // Degrees of an orientation as certified bounds, in (-180, 180].
 RationalBounds degrees_of(const Orientation& phi) {
-  if (phi.is_infinite()) return {Rational(180), Rational(180)};
-  Turn t = Turn::of(phi);
-  Point2 d = t.direction();
-  if (sign(d.y) == 0 && sign(d.x) > 0) return {Rational(0), Rational(0)};
-  return atan2_degrees_bounds(d.y, d.x, Rational(1, Integer("1000000000000000000000000000000")));
+  return degrees_bounds(Turn::of(phi), Rational(1, Integer("1000000000000000000000000000000")));
 }
 
 // A rational turn below (lower) or above the orientation of `degrees`.

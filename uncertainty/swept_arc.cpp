@@ -1,38 +1,11 @@
 #include "uncertainty/swept_arc.h"
 
+#include "kernel/certified.h"
 #include "kernel/filter.h"
 
 #include <cmath>
 
 namespace fineplan {
-namespace {
-
-Rational cross(const Point2& a, const Point2& b) {
-  return a.x * b.y - a.y * b.x;
-}
-Rational dot(const Point2& a, const Point2& b) {
-  return a.x * b.x + a.y * b.y;
-}
-Point2 sub(const Point2& a, const Point2& b) {
-  return {a.x - b.x, a.y - b.y};
-}
-Point2 add(const Point2& a, const Point2& b) {
-  return {a.x + b.x, a.y + b.y};
-}
-
-// The arc test of direction_in_arc with the three signs it needs: the half of
-// the circle (measured counter-clockwise from d1) w lies in, and whether w is
-// at or before d2 inside that half.
-bool in_arc_from_signs(int cross_d1_w, int dot_d1_w, int cross_w_d2, const Point2& d1,
-                       const Point2& d2) {
-  auto half = [](int cr, int dt) { return (cr > 0 || (cr == 0 && dt > 0)) ? 0 : 1; };
-  int hw = half(cross_d1_w, dot_d1_w);
-  int h2 = half(sign(cross(d1, d2)), sign(dot(d1, d2)));
-  if (hw != h2) return hw < h2;
-  return cross_w_d2 >= 0;
-}
-
-}  // namespace
 
 Turn Turn::of(const Orientation& phi) {
   return {Rational(phi.u()), Rational(phi.w())};
@@ -53,31 +26,6 @@ Point2 Turn::apply(const Point2& v) const {
 }
 Point2 Turn::direction() const {
   return {w * w - u * u, 2 * u * w};
-}
-
-int sign_plus_sqrt(const Rational& a, const Rational& b, const Rational& d) {
-  int sa = sign(a), sb = sign(b);
-  if (sb == 0 || sign(d) == 0) return sa;
-  if (sa == 0 || sa == sb) return sb;
-  int c = cmp(a * a, b * b * d);
-  if (c == 0) return 0;
-  return c > 0 ? sa : sb;
-}
-
-bool direction_in_arc(const Point2& d1, const Point2& d2, const Point2& w) {
-  return in_arc_from_signs(sign(cross(d1, w)), sign(dot(d1, w)), sign(cross(w, d2)), d1, d2);
-}
-
-Rational distance2_to_segment(const Point2& q, const Point2& s1, const Point2& s2) {
-  Point2 g = sub(s2, s1), d = sub(q, s1);
-  Rational gg = dot(g, g), lam = dot(d, g);
-  if (sign(gg) == 0 || sign(lam) <= 0) return dot(d, d);
-  if (lam >= gg) {
-    Point2 e = sub(q, s2);
-    return dot(e, e);
-  }
-  Rational c = cross(g, d);
-  return c * c / gg;
 }
 
 // Why the candidates suffice. f(theta) = dist^2(z(theta), S), z = c + R(theta) v
@@ -114,17 +62,18 @@ template <class NT>
 struct V2 {
   NT x, y;
 };
-template <class NT>
-V2<NT> vsub(const V2<NT>& a, const V2<NT>& b) {
+// On V2<NT> and on Point2 alike.
+template <class V>
+V vsub(const V& a, const V& b) {
   return {a.x - b.x, a.y - b.y};
 }
-template <class NT>
-NT vcross(const V2<NT>& a, const V2<NT>& b) {
-  return a.x * b.y - a.y * b.x;
+template <class V>
+auto vcross(const V& a, const V& b) {
+  return decltype(a.x)(a.x * b.y - a.y * b.x);
 }
-template <class NT>
-NT vdot(const V2<NT>& a, const V2<NT>& b) {
-  return a.x * b.x + a.y * b.y;
+template <class V>
+auto vdot(const V& a, const V& b) {
+  return decltype(a.x)(a.x * b.x + a.y * b.y);
 }
 
 template <class NT>
@@ -137,6 +86,17 @@ int sign_sqrt(const NT& a, const NT& b, const NT& d) {
   return c > 0 ? sa : sb;
 }
 
+// The half of the circle, counted counter-clockwise from d1, that w lies in:
+// 0 for angles in [0, pi), 1 for [pi, 2 pi).
+template <class V>
+int half_of(const V& d1, const V& w) {
+  int cr = sgn_of(vcross(d1, w)), dt = sgn_of(vdot(d1, w));
+  return (cr > 0 || (cr == 0 && dt > 0)) ? 0 : 1;
+}
+
+// Is w in the counter-clockwise arc from d1 to d2, given w's signs against d1
+// and d2 and the half d2 lies in: w's half first, then, in the same half,
+// whether w is at or before d2.
 bool in_arc(int cross_d1_w, int dot_d1_w, int cross_w_d2, int half2) {
   int hw = (cross_d1_w > 0 || (cross_d1_w == 0 && dot_d1_w > 0)) ? 0 : 1;
   if (hw != half2) return hw < half2;
@@ -162,11 +122,7 @@ bool arc_within_t(const V2<NT>& c, const V2<NT>& v, bool whole, const V2<NT>& d1
                   const V2<NT>& s1, const V2<NT>& s2, const NT& r) {
   const NT r2 = r * r;
   const NT P = vdot(v, v);
-  const int half2 = whole ? 0
-                          : ((sgn_of(vcross(d1, d2)) > 0 ||
-                              (sgn_of(vcross(d1, d2)) == 0 && sgn_of(vdot(d1, d2)) > 0))
-                                 ? 0
-                                 : 1);
+  const int half2 = whole ? 0 : half_of(d1, d2);
   auto in_range = [&](const V2<NT>& w) {
     if (whole) return true;
     return in_arc(sgn_of(vcross(d1, w)), sgn_of(vdot(d1, w)), sgn_of(vcross(w, d2)), half2);
@@ -246,6 +202,24 @@ V2<Interval> interval_turn(const Turn& t, const V2<Interval>& v) {
 
 }  // namespace
 
+int sign_plus_sqrt(const Rational& a, const Rational& b, const Rational& d) {
+  return sign_sqrt<Rational>(a, b, d);
+}
+
+bool direction_in_arc(const Point2& d1, const Point2& d2, const Point2& w) {
+  return in_arc(sign(vcross(d1, w)), sign(vdot(d1, w)), sign(vcross(w, d2)), half_of(d1, d2));
+}
+
+Rational distance2_to_segment(const Point2& q, const Point2& s1, const Point2& s2) {
+  return dist2_seg(exact_v(q), exact_v(s1), exact_v(s2));
+}
+
+RationalBounds degrees_bounds(const Turn& t, const Rational& slack) {
+  const Point2 d = t.direction();
+  if (sign(d.y) == 0 && sign(d.x) > 0) return {Rational(0), Rational(0)};
+  return atan2_degrees_bounds(d.y, d.x, slack);
+}
+
 bool arc_within(const Point2& c, const Point2& v, const TurnRange& range, const Point2& s1,
                 const Point2& s2, const Rational& r) {
   {
@@ -279,7 +253,7 @@ bool arc_within_double(DoublePoint c, DoublePoint v, double from, double to, boo
 
 bool segments_meet(const Point2& a1, const Point2& a2, const Point2& b1, const Point2& b2) {
   auto orient = [](const Point2& p, const Point2& q, const Point2& r) {
-    return sign(cross(sub(q, p), sub(r, p)));
+    return sign(vcross(vsub(q, p), vsub(r, p)));
   };
   auto on = [](const Point2& p, const Point2& q, const Point2& r) {  // r on [p, q], collinear
     return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&

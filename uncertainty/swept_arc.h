@@ -15,6 +15,7 @@
 // through its square (sign of a + b sqrt(d) decided by squaring).
 #pragma once
 
+#include "kernel/certified.h"
 #include "kernel/geometry.h"
 #include "kernel/orientation.h"
 #include "kernel/rational.h"
@@ -53,6 +54,10 @@ int sign_plus_sqrt(const Rational& a, const Rational& b, const Rational& d);
 // Is direction w in the counter-clockwise arc of directions from d1 to d2
 // (closed; d1, d2, w non-zero)?
 bool direction_in_arc(const Point2& d1, const Point2& d2, const Point2& w);
+
+// The rotation's angle in degrees, in (-180, 180], as certified bounds
+// (hi - lo <= slack; exactly 0 for the identity).
+RationalBounds degrees_bounds(const Turn& t, const Rational& slack);
 
 // Squared distance from q to the closed segment [s1, s2].
 Rational distance2_to_segment(const Point2& q, const Point2& s1, const Point2& s2);
