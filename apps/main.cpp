@@ -23,6 +23,7 @@
 #include "cspace/topology.h"
 #include "cspace/topology_output.h"
 #include "cspace/validate.h"
+#include "uncertainty/cell_region.h"
 #include "uncertainty/envelope.h"
 #include "uncertainty/envelope_output.h"
 #include "uncertainty/partition.h"
@@ -164,6 +165,7 @@ nlohmann::json poly_json(const QPoly& p) {
 
 struct UncertaintyArgs {
   std::string task, json, svg_dir, slack, contact;
+  bool regions = true;  // uncertainty: build every cell's CGAL region
   std::vector<std::string> at;
   std::array<std::string, 6> config;  // X1 Y1 PHI1 X2 Y2 PHI2 (member / partition: the first 3)
 };
@@ -263,8 +265,24 @@ int run_uncertainty(const std::string& command, const UncertaintyArgs& a) {
   auto t0 = std::chrono::steady_clock::now();
   EnvelopeRun run = envelope_run(model, a.slack);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<std::vector<RegionStats>> cu_regions, cur_regions;
+  double region_seconds = 0;
+  if (a.regions) {
+    auto t1 = std::chrono::steady_clock::now();
+    Progress bar("fineplan: cell regions");
+    std::size_t cu_cells = 0, total = 0;
+    for (const ContactEnvelope& c : run.cu.contacts) cu_cells += c.cells.size();
+    for (const ContactEnvelope& c : run.cur.contacts) total += c.cells.size();
+    total += cu_cells;
+    cu_regions =
+        cell_region_stats(model, run.cu, [&](std::size_t d, std::size_t) { bar(d, total); });
+    cur_regions = cell_region_stats(model, run.cur,
+                                    [&](std::size_t d, std::size_t) { bar(cu_cells + d, total); });
+    region_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  }
   std::string json =
-      nlohmann::json{{"CU", envelopes_json(model, run.cu)}, {"CUr", envelopes_json(model, run.cur)}}
+      nlohmann::json{{"CU", envelopes_json(model, run.cu, a.regions ? &cu_regions : nullptr)},
+                     {"CUr", envelopes_json(model, run.cur, a.regions ? &cur_regions : nullptr)}}
           .dump(1) +
       "\n";
   std::vector<std::pair<std::string, std::string>> pictures;
@@ -278,9 +296,10 @@ int run_uncertainty(const std::string& command, const UncertaintyArgs& a) {
   } else {
     write_file(a.json, json);
   }
-  human << envelopes_table(model, run.cu, run.cur);
+  human << envelopes_table(model, run.cu, run.cur, a.regions ? &cu_regions : nullptr);
   char line[128];
-  std::snprintf(line, sizeof line, "topology and envelopes: %.2f s\n", seconds);
+  std::snprintf(line, sizeof line, "topology and envelopes: %.2f s; cell regions: %.2f s\n",
+                seconds, region_seconds);
   human << line;
   std::string wrote = a.json;
   if (!a.svg_dir.empty())
@@ -349,6 +368,7 @@ int run(int argc, char** argv) {
 
   std::string slack_text, contact_name, x2s, y2s, phi2b;
   std::vector<std::string> picture_at;
+  bool no_regions = false;
   auto* uncertainty_cmd = app.add_subcommand(
       "uncertainty", "the composed uncertainty and every contact's envelopes CU and CUr");
   uncertainty_cmd->add_option("TASK", task_path, "task file, or 'default'")->required();
@@ -361,6 +381,8 @@ int run(int argc, char** argv) {
       ->expected(3);
   uncertainty_cmd->add_option(
       "--slack", slack_text, "certified rounding slack in mm (default: 1% of the least tolerance)");
+  uncertainty_cmd->add_flag("--no-regions", no_regions,
+                            "skip the cells' CGAL circle-segment regions (JSON \"region\")");
   auto* member_cmd = app.add_subcommand("member", "is a configuration in a contact's CU and CUr?");
   member_cmd->add_option("TASK", task_path, "task file, or 'default'")->required();
   member_cmd->add_option("CONTACT", contact_name, "a basic contact, e.g. v0/corner.e2")->required();
@@ -465,6 +487,7 @@ int run(int argc, char** argv) {
                                              svg_dir,
                                              slack_text,
                                              contact_name,
+                                             !no_regions,
                                              picture_at,
                                              {xs, ys, phis, x2s, y2s, phi2b}});
     if (*locate_cmd) {

@@ -11,6 +11,12 @@
 //                         filter), over the same 4096 queries;
 //   partition_exact/NAME  the partition query (4.56-4.58: every contact's CU,
 //                         then the nominal class), over 512 queries;
+//   regions/NAME          the CGAL circle-segment region of every cell of
+//                         every contact's CU (uncertainty/cell_region.h);
+//   region_member/NAME    a point query of a cell's region (exact, CGAL), and
+//   cell_exact/NAME       the exact predicate of the union over the cell
+//   cell_float/NAME       and its float build, on the same 2048 points near
+//                         64 cells;
 // then a table: time per query, exact / float ratio, and the float build's
 // wrong answers on the queries: a quarter exactly on the boundary of a CUl
 // (on the cap of radius r at the arc's last rotation: in, exactly), a quarter
@@ -25,6 +31,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <string>
@@ -33,6 +40,7 @@
 #include "cspace/classify.h"
 #include "cspace/topology.h"
 #include "kernel/task.h"
+#include "uncertainty/cell_region.h"
 #include "uncertainty/envelope.h"
 #include "uncertainty/partition.h"
 
@@ -46,13 +54,47 @@ struct Query {
   double xd, yd, phid;
 };
 
+// A point near one cell's region.
+struct CellQuery {
+  std::size_t contact, cell, region;
+  Point2 p;
+  double x, y;
+};
+
 struct Case {
   std::string name;
   ContactModel model;
   Topology topo;
   Envelopes cu;
   std::vector<Query> queries;
+  std::vector<std::shared_ptr<const CellRegion>> regions;  // the cells the cell queries are about
+  std::vector<CellQuery> cell_queries;
 };
+
+double turn_rad(const Turn& t) {
+  return 2 * std::atan2(t.u.get_d(), t.w.get_d());
+}
+
+// The float build of cut_contains over a cell's rotations (doubles, as
+// envelope_contains_float).
+bool cell_contains_float(const ContactModel& model, const ContactEnvelope& e,
+                         const EnvelopeCell& cell, double x, double y) {
+  const BasicContact& c = model.contacts()[e.contact];
+  const Task& t = model.task();
+  const Polygon& B = t.moving.vertices;
+  const Polygon& A = t.statics[static_cast<std::size_t>(c.object)].vertices;
+  auto dp = [](const Point2& p) { return DoublePoint{p.x.get_d(), p.y.get_d()}; };
+  auto at = [](const Polygon& p, int i) {
+    return p[static_cast<std::size_t>(i % static_cast<int>(p.size()))];
+  };
+  const double from = turn_rad(cell.theta.from), to = turn_rad(cell.theta.to);
+  if (c.type == ContactType::VertexOnEdge)
+    return arc_within_double({x, y}, dp(at(B, c.moving)), from, to, cell.theta.whole,
+                             dp(at(A, c.fixed)), dp(at(A, c.fixed + 1)), e.r.get_d());
+  const Point2 a = at(A, c.fixed);
+  return arc_within_double({0, 0}, {a.x.get_d() - x, a.y.get_d() - y}, -to, -from, cell.theta.whole,
+                           dp(at(B, c.moving)), dp(at(B, c.moving + 1)), e.r.get_d());
+}
 
 Rational dyadic(double v, int bits = 30) {
   Rational q(static_cast<long>(std::llround(std::ldexp(v, bits))), 1L << bits);
@@ -70,7 +112,7 @@ Task with_default_tolerances(Task t) {
 }
 
 Case make_case(const std::string& name, Task task) {
-  Case c{name, ContactModel(std::move(task)), {}, {}, {}};
+  Case c{name, ContactModel(std::move(task)), {}, {}, {}, {}, {}};
   c.topo = topology(c.model);
   c.cu = envelopes(c.model, c.topo, Variant::CU, default_envelope_slack(c.model.task()));
   std::mt19937_64 rng(42);
@@ -143,6 +185,33 @@ Case make_case(const std::string& name, Task task) {
     }
     c.queries.push_back({k, x, y, phi, x.get_d(), y.get_d(), ph});
   }
+  // 64 cells spread over the contacts, 32 points near each: a quarter on
+  // the segment's sweep (inside), the rest within a few r of it.
+  std::vector<std::pair<std::size_t, std::size_t>> cells;
+  for (std::size_t k = 0; k < c.cu.contacts.size(); ++k)
+    for (std::size_t j = 0; j < c.cu.contacts[k].cells.size(); ++j) cells.emplace_back(k, j);
+  for (std::size_t n = 0; n < 64 && !cells.empty(); ++n) {
+    const auto [k, j] = cells[(n * cells.size()) / 64];
+    const ContactEnvelope& e = c.cu.contacts[k];
+    c.regions.push_back(std::make_shared<const CellRegion>(
+        cell_region(c.model, e, e.cells[j], c.cu.requested_slack)));
+    const SweptSegment s = contact_sweep(c.model, e, e.cells[j].theta);
+    const double r = e.r.get_d();
+    for (int q = 0; q < 32; ++q) {
+      const double f = unit(rng);
+      const Turn th = s.theta.whole ? Turn{} : s.theta.from;
+      const Point2 p1{s.c1.x + th.apply(s.v1).x, s.c1.y + th.apply(s.v1).y},
+          p2{s.c2.x + th.apply(s.v2).x, s.c2.y + th.apply(s.v2).y};
+      double px = p1.x.get_d() + f * (p2.x.get_d() - p1.x.get_d()),
+             py = p1.y.get_d() + f * (p2.y.get_d() - p1.y.get_d());
+      if (q % 4 != 0) {
+        px += (3 * r + 2) * off(rng);
+        py += (3 * r + 2) * off(rng);
+      }
+      const Rational x = dyadic(px), y = dyadic(py);
+      c.cell_queries.push_back({k, j, c.regions.size() - 1, {x, y}, x.get_d(), y.get_d()});
+    }
+  }
   return c;
 }
 
@@ -161,12 +230,29 @@ std::vector<Case>& cases() {
 
 struct Row {
   double envelopes_s = 0, member_exact = 0, member_float = 0, partition_exact = 0;
+  double regions_s = 0, region_member = 0, cell_exact = 0, cell_float = 0;
+  std::size_t cells = 0, region_only = 0, cell_wrong = 0, cell_queries = 0;
   std::size_t wrong = 0, queries = 0, members = 0;
   std::uint64_t filter_ok = 0, fallback = 0;
 };
 std::map<std::string, Row>& rows() {
   static std::map<std::string, Row> r;
   return r;
+}
+
+// A benchmark of one family of queries on a fixture: query(c, k) answers the
+// k-th query (k counts up; the query wraps it).
+void register_queries(const std::string& family, std::size_t i,
+                      std::function<bool(Case&, std::size_t)> query) {
+  benchmark::RegisterBenchmark((family + "/" + cases()[i].name).c_str(),
+                               [i, query](benchmark::State& st) {
+                                 Case& c = cases()[i];
+                                 std::size_t k = 0, in = 0;
+                                 for (auto _ : st) in += query(c, k++);
+                                 benchmark::DoNotOptimize(in);
+                               })
+      ->Unit(benchmark::kMicrosecond)
+      ->MeasureProcessCPUTime();
 }
 
 }  // namespace
@@ -209,20 +295,11 @@ int main(int argc, char** argv) {
         })
         ->Unit(benchmark::kMicrosecond)
         ->MeasureProcessCPUTime();
-    benchmark::RegisterBenchmark(
-        ("member_float/" + name).c_str(),
-        [i](benchmark::State& st) {
-          Case& c = cases()[i];
-          std::size_t k = 0, in = 0;
-          for (auto _ : st) {
-            const Query& q = c.queries[k++ % c.queries.size()];
-            in += envelope_contains_float(
-                c.model, c.cu.contacts[static_cast<std::size_t>(q.contact)], q.xd, q.yd, q.phid);
-          }
-          benchmark::DoNotOptimize(in);
-        })
-        ->Unit(benchmark::kMicrosecond)
-        ->MeasureProcessCPUTime();
+    register_queries("member_float", i, [](Case& c, std::size_t k) {
+      const Query& q = c.queries[k % c.queries.size()];
+      return envelope_contains_float(c.model, c.cu.contacts[static_cast<std::size_t>(q.contact)],
+                                     q.xd, q.yd, q.phid);
+    });
     benchmark::RegisterBenchmark(
         ("partition_exact/" + name).c_str(),
         [i](benchmark::State& st) {
@@ -235,6 +312,39 @@ int main(int argc, char** argv) {
         })
         ->Unit(benchmark::kMicrosecond)
         ->MeasureProcessCPUTime();
+    benchmark::RegisterBenchmark(
+        ("regions/" + name).c_str(),
+        [i, name](benchmark::State& st) {
+          Case& c = cases()[i];
+          std::size_t n = 0;
+          for (auto _ : st) {
+            n = 0;
+            for (const ContactEnvelope& e : c.cu.contacts)
+              for (const EnvelopeCell& cell : e.cells) {
+                benchmark::DoNotOptimize(
+                    cell_region(c.model, e, cell, c.cu.requested_slack).stats().arcs);
+                ++n;
+              }
+          }
+          rows()[name].cells = n;
+        })
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(2)
+        ->MeasureProcessCPUTime();
+    register_queries("region_member", i, [](Case& c, std::size_t k) {
+      const CellQuery& q = c.cell_queries[k % c.cell_queries.size()];
+      return c.regions[q.region]->contains(q.p);
+    });
+    register_queries("cell_exact", i, [](Case& c, std::size_t k) {
+      const CellQuery& q = c.cell_queries[k % c.cell_queries.size()];
+      const ContactEnvelope& e = c.cu.contacts[q.contact];
+      return cut_contains(c.model, e, q.p, e.cells[q.cell].theta);
+    });
+    register_queries("cell_float", i, [](Case& c, std::size_t k) {
+      const CellQuery& q = c.cell_queries[k % c.cell_queries.size()];
+      const ContactEnvelope& e = c.cu.contacts[q.contact];
+      return cell_contains_float(c.model, e, e.cells[q.cell], q.x, q.y);
+    });
   }
   // Timings for the table come from a reporter that keeps them.
   struct Keep : benchmark::ConsoleReporter {
@@ -250,6 +360,10 @@ int main(int argc, char** argv) {
         if (family == "member_exact") row.member_exact = per;
         if (family == "member_float") row.member_float = per;
         if (family == "partition_exact") row.partition_exact = per;
+        if (family == "regions") row.regions_s = per / 1e3;
+        if (family == "region_member") row.region_member = per;
+        if (family == "cell_exact") row.cell_exact = per;
+        if (family == "cell_float") row.cell_float = per;
       }
     }
   } reporter;
@@ -269,6 +383,17 @@ int main(int argc, char** argv) {
     }
     std::printf("%s: %zu of the float build's %zu wrong answers are on a boundary\n",
                 c.name.c_str(), on_boundary, row.wrong);
+    // The cell queries: the region against the exact union (it may only be
+    // larger, by at most its slack), the float build against the exact one.
+    for (const CellQuery& q : c.cell_queries) {
+      const ContactEnvelope& e = c.cu.contacts[q.contact];
+      const bool exact = cut_contains(c.model, e, q.p, e.cells[q.cell].theta);
+      const bool region = c.regions[q.region]->contains(q.p);
+      if (exact && !region) std::printf("%s: REGION MISSES A POINT OF THE UNION\n", c.name.c_str());
+      row.region_only += region && !exact;
+      row.cell_wrong += exact != cell_contains_float(c.model, e, e.cells[q.cell], q.x, q.y);
+    }
+    row.cell_queries = c.cell_queries.size();
   }
   std::printf(
       "\n| fixture | envelopes CU+CUr (s) | member exact (us) | member float (us) | exact/float | "
@@ -280,6 +405,18 @@ int main(int argc, char** argv) {
                 r.member_float > 0 ? r.member_exact / r.member_float : 0.0, r.partition_exact,
                 r.wrong, r.queries, static_cast<unsigned long long>(r.filter_ok),
                 static_cast<unsigned long long>(r.fallback));
+  }
+  std::printf(
+      "\n| fixture | cells | regions, all cells (s) | per cell (ms) | region query (us) | cell "
+      "predicate exact (us) | float (us) | exact/float | region-only points / queries | float "
+      "wrong |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  for (auto& [name, r] : rows()) {
+    std::printf("| %s | %zu | %.3f | %.2f | %.2f | %.2f | %.3f | %.0fx | %zu / %zu | %zu |\n",
+                name.c_str(), r.cells, r.regions_s, r.cells ? 1e3 * r.regions_s / r.cells : 0.0,
+                r.region_member, r.cell_exact, r.cell_float,
+                r.cell_float > 0 ? r.cell_exact / r.cell_float : 0.0, r.region_only, r.cell_queries,
+                r.cell_wrong);
   }
   return 0;
 }

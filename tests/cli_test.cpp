@@ -296,17 +296,35 @@ TEST(Cli, UncertaintyWritesJsonAndPictures) {
   ASSERT_TRUE(j.contains("CU") && j.contains("CUr"));
   EXPECT_EQ(j["CU"]["contacts"].size(), 48u);
   EXPECT_EQ(j["CU"]["sources"]["moving"]["eps_prpgv"], "2/5");
+  std::size_t regions = 0;
   for (const auto& c : j["CU"]["contacts"]) {
     EXPECT_EQ(c["r"], "11/20") << c["name"];  // eps_prpgv 0.4 + eps_a 0.15
     EXPECT_TRUE(c.contains("cells") && c.contains("spans") && c.contains("slack"));
+    for (const auto& cell : c["cells"]) {
+      ASSERT_TRUE(cell.contains("region")) << c["name"];
+      EXPECT_GE(cell["region"]["polygons"].get<int>(), 1) << c["name"];
+      EXPECT_GT(cell["region"]["arcs"].get<int>(), 0) << c["name"];
+      // Within the requested slack (0.0005 mm), on top of tau's rounding.
+      EXPECT_LE(std::stod(cell["region"]["slack_mm"].get<std::string>()), 0.0005) << c["name"];
+      ++regions;
+    }
   }
-  for (const char* name : {"partition.svg", "partition_zoom.svg", "cut_v0_corner.e2.svg",
-                           "section_v0_corner.e2.svg", "uv_b0.svg", "ul_e0.svg"}) {
+  EXPECT_GT(regions, 100u);
+  for (const char* name :
+       {"partition.svg", "partition_zoom.svg", "cut_v0_corner.e2.svg", "section_v0_corner.e2.svg",
+        "uv_b0.svg", "ul_e0.svg", "region_v0_corner.e2.svg", "region_e0_corner.v1.svg"}) {
     std::ifstream svg(d / "svg" / name);
     std::string head(4, ' ');
     svg.read(head.data(), 4);
     EXPECT_EQ(head, "<svg") << name;
   }
+  // Without the regions: no "region" in the JSON.
+  Outcome quick =
+      run("fineplan", "uncertainty default --no-regions --json " + (d / "q.json").string());
+  ASSERT_EQ(quick.status, 0) << quick.out;
+  std::ifstream qf(d / "q.json");
+  auto q = nlohmann::json::parse(qf);
+  EXPECT_FALSE(q["CU"]["contacts"][0]["cells"][0].contains("region"));
   fs::remove_all(d);
 }
 

@@ -89,6 +89,28 @@ class Svg {
     s << "' style='" << style << "'/>";
     body_ << s.str() << "\n";
   }
+  // Closed cycles of segments and circular arcs (x-monotone, so at most half
+  // a circle each), filled even-odd (holes are cycles too).
+  void region(const std::vector<std::vector<RegionCurve>>& cycles, const std::string& style) {
+    std::ostringstream s;
+    s << "<path fill-rule='evenodd' d='";
+    for (const auto& cycle : cycles) {
+      if (cycle.empty()) continue;
+      s << "M " << X(cycle.front().x1) << " " << Y(cycle.front().y1) << " ";
+      for (const RegionCurve& c : cycle) {
+        // The picture is the world seen with y up, so a counter-clockwise arc
+        // looks counter-clockwise: SVG's sweep flag 0 (its y points down).
+        if (c.arc)
+          s << "A " << len(c.radius) << " " << len(c.radius) << " 0 0 " << (c.ccw ? 0 : 1) << " "
+            << X(c.x2) << " " << Y(c.y2) << " ";
+        else
+          s << "L " << X(c.x2) << " " << Y(c.y2) << " ";
+      }
+      s << "Z ";
+    }
+    s << "' style='" << style << "'/>";
+    body_ << s.str() << "\n";
+  }
   void polyline(const std::vector<std::pair<double, double>>& pts, const std::string& style) {
     std::ostringstream s;
     s << "<polyline points='";
@@ -103,9 +125,11 @@ class Svg {
                   filled ? colour.c_str() : "none", colour.c_str());
     body_ << buf << "\n";
   }
+  // Text in picture pixels; above the view (py < 0) it belongs to the header.
   void text(double px, double py, const std::string& t, int size = 13) {
-    body_ << "<text x='" << px << "' y='" << py << "' font-family='sans-serif' font-size='" << size
-          << "'>" << t << "</text>\n";
+    (py < 0 ? header_ : body_) << "<text x='" << px << "' y='" << py
+                               << "' font-family='sans-serif' font-size='" << size << "'>" << t
+                               << "</text>\n";
   }
   // The second line of the header.
   void subtitle(const std::string& t) { text(8, -8, t, 12); }
@@ -114,15 +138,17 @@ class Svg {
     s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w_ << "' height='" << h_ + 48
       << "' viewBox='0 -48 " << w_ << " " << h_ + 48 << "'>\n<title>" << title << "</title>\n"
       << "<rect x='0' y='-48' width='" << w_ << "' height='" << h_ + 48
-      << "' fill='white'/>\n<text x='8' y='-28' font-family='sans-serif' font-size='14'>" << title
-      << "</text>\n"
-      << body_.str() << "</svg>\n";
+      << "' fill='white'/>\n<clipPath id='view'><rect x='0' y='0' width='" << w_ << "' height='"
+      << h_ << "'/></clipPath>\n<g clip-path='url(#view)'>\n"
+      << body_.str() << "</g>\n<text x='8' y='-28' font-family='sans-serif' font-size='14'>"
+      << title << "</text>\n"
+      << header_.str() << "</svg>\n";
     return s.str();
   }
 
  private:
   double x0_, y1_, scale_, w_ = 0, h_ = 0;
-  std::ostringstream body_;
+  std::ostringstream body_, header_;
 };
 
 struct P2d {
@@ -189,7 +215,8 @@ nlohmann::json turn_json(const Turn& t) {
   return {{"t", to_string(tv)}, {"deg", deg}};
 }
 
-nlohmann::json envelopes_json(const ContactModel& model, const Envelopes& env) {
+nlohmann::json envelopes_json(const ContactModel& model, const Envelopes& env,
+                              const std::vector<std::vector<RegionStats>>* regions) {
   const PositionUncertainty& pu = env.sources;
   const MovingUncertainty& m = pu.moving;
   auto angle = [](const Angle& a) {
@@ -224,12 +251,24 @@ nlohmann::json envelopes_json(const ContactModel& model, const Envelopes& env) {
                        {"extended", range_json(s.extended)}});
     }
     nlohmann::json cells = nlohmann::json::array();
-    for (const EnvelopeCell& c : e.cells) {
+    for (std::size_t k = 0; k < e.cells.size(); ++k) {
+      const EnvelopeCell& c = e.cells[k];
       cells.push_back({{"topology_cell", c.topology_cell},
                        {"interval", {turn_json(c.lo), turn_json(c.hi)}},
                        {"theta", range_json(c.theta)},
                        {"slack", decimal(c.slack, 6)},
                        {"spread_mm", c.spread}});
+      if (regions) {
+        const RegionStats& r = (*regions)[static_cast<std::size_t>(id)][k];
+        cells.back()["region"] = {{"slack_mm", decimal(r.slack, 6)},
+                                  {"total_slack_mm", decimal(r.slack + c.slack, 6)},
+                                  {"primitives", r.primitives},
+                                  {"tangent_pieces", r.tangent_pieces},
+                                  {"polygons", r.polygons},
+                                  {"holes", r.holes},
+                                  {"arcs", r.arcs},
+                                  {"segments", r.segments}};
+      }
     }
     contacts.push_back({{"name", e.name},
                         {"type", e.type == ContactType::VertexOnEdge ? 1 : 2},
@@ -247,7 +286,8 @@ nlohmann::json envelopes_json(const ContactModel& model, const Envelopes& env) {
           {"contacts", contacts}};
 }
 
-std::string envelopes_table(const ContactModel& model, const Envelopes& cu, const Envelopes& cur) {
+std::string envelopes_table(const ContactModel& model, const Envelopes& cu, const Envelopes& cur,
+                            const std::vector<std::vector<RegionStats>>* cu_regions) {
   std::ostringstream s;
   const MovingUncertainty& m = cu.sources.moving;
   s << "uncertainty of " << model.task().file << " (mm, deg)\n";
@@ -262,8 +302,9 @@ std::string envelopes_table(const ContactModel& model, const Envelopes& cu, cons
       << to_rounded(cu.sources.statics[k].eps_a, 6) << "\n";
   s << "  slack requested " << to_rounded(cu.requested_slack, 9) << " mm\n";
   char line[256];
-  std::snprintf(line, sizeof line, "  %-22s %4s %9s %9s %6s %11s %11s %6s %10s\n", "contact",
-                "type", "r", "r (CUr)", "spans", "ext lo deg", "ext hi deg", "cells", "slack mm");
+  std::snprintf(line, sizeof line, "  %-22s %4s %9s %9s %6s %11s %11s %6s %10s %10s\n", "contact",
+                "type", "r", "r (CUr)", "spans", "ext lo deg", "ext hi deg", "cells", "slack mm",
+                "region mm");
   s << line;
   for (int id : model.by_name()) {
     const ContactEnvelope& e = cu.contacts[static_cast<std::size_t>(id)];
@@ -275,11 +316,21 @@ std::string envelopes_table(const ContactModel& model, const Envelopes& cu, cons
       hi = std::max(hi, sp.hi.extension.hi);
       whole = whole || sp.extended.whole;
     }
-    std::snprintf(line, sizeof line, "  %-22s %4d %9s %9s %6zu %11s %11s %6zu %10.2e%s\n",
+    std::string region = "-";
+    if (cu_regions) {
+      Rational worst(0);
+      for (std::size_t k = 0; k < e.cells.size(); ++k)
+        worst = std::max(worst, Rational((*cu_regions)[static_cast<std::size_t>(id)][k].slack +
+                                         e.cells[k].slack));
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.2e", worst.get_d());
+      region = buf;
+    }
+    std::snprintf(line, sizeof line, "  %-22s %4d %9s %9s %6zu %11s %11s %6zu %10.2e %10s%s\n",
                   e.name.c_str(), e.type == ContactType::VertexOnEdge ? 1 : 2,
                   to_rounded(e.r, 4).c_str(), to_rounded(er.r, 4).c_str(), e.spans.size(),
                   degrees_text(lo).c_str(), degrees_text(hi).c_str(), e.cells.size(),
-                  e.slack.get_d(), whole ? "  (a span is the whole circle)" : "");
+                  e.slack.get_d(), region.c_str(), whole ? "  (a span is the whole circle)" : "");
     s << line;
   }
   return s.str();
@@ -297,6 +348,84 @@ std::vector<std::pair<std::string, std::string>> envelope_pictures(const Contact
   const std::string variant = env.variant == Variant::CU ? "CU" : "CUr";
   const Polygon& B = task.moving.vertices;
   const auto nb = static_cast<int>(B.size());
+  // The parts with their tolerance zones (chapter 3): each static edge within
+  // eps_a of its nominal place (3.24 / 3.25), each moving edge within eps_v
+  // (3.8) of the part drawn at the configuration, and where each moving vertex
+  // can really be when that configuration is observed: Uv (4.7). The whole
+  // scene, and around the moving vertex nearest to a static edge.
+  {
+    double x0 = px, y0 = py, x1 = px, y1 = py;
+    auto grow = [&](double x, double y, double d) {
+      x0 = std::min(x0, x - d), x1 = std::max(x1, x + d);
+      y0 = std::min(y0, y - d), y1 = std::max(y1, y + d);
+    };
+    for (std::size_t k = 0; k < task.statics.size(); ++k)
+      for (const Point2& v : task.statics[k].vertices)
+        grow(v.x.get_d(), v.y.get_d(), env.sources.statics[k].eps_a.get_d());
+    double nearest = 1e300;
+    P2d focus{px, py};
+    std::vector<P2d> moving;
+    for (const Point2& v : B) {
+      const P2d w = rot(phi, pt(v));
+      moving.push_back({px + w.x, py + w.y});
+      grow(px + w.x, py + w.y, eps + std::hypot(w.x, w.y) * E);
+      for (const StaticObject& o : task.statics)
+        for (std::size_t j = 0; j < o.vertices.size(); ++j) {
+          const P2d a = pt(o.vertices[j]), b = pt(o.vertices[(j + 1) % o.vertices.size()]);
+          const double gx = b.x - a.x, gy = b.y - a.y, dx = px + w.x - a.x, dy = py + w.y - a.y;
+          const double l = std::clamp((dx * gx + dy * gy) / (gx * gx + gy * gy), 0.0, 1.0);
+          const double d = std::hypot(dx - l * gx, dy - l * gy);
+          if (d < nearest) nearest = d, focus = {px + w.x, py + w.y};
+        }
+    }
+    auto draw = [&](Svg& svg) {
+      for (std::size_t k = 0; k < task.statics.size(); ++k) {
+        const Polygon& A = task.statics[k].vertices;
+        std::vector<std::pair<double, double>> pts;
+        for (const Point2& v : A) pts.push_back({v.x.get_d(), v.y.get_d()});
+        svg.polygon(pts, "fill:#dddddd;stroke:none");
+        for (std::size_t j = 0; j < A.size(); ++j) {
+          const Point2 &a = A[j], &b = A[(j + 1) % A.size()];
+          svg.capsule(a.x.get_d(), a.y.get_d(), b.x.get_d(), b.y.get_d(),
+                      env.sources.statics[k].eps_a.get_d(), "#ff7f0e", 0.45);
+        }
+        svg.polygon(pts, "fill:none;stroke:black;stroke-width:1");
+      }
+      std::vector<std::pair<double, double>> part;
+      for (std::size_t i = 0; i < moving.size(); ++i) {
+        const P2d w = moving[i], w2 = moving[(i + 1) % moving.size()];
+        part.push_back({w.x, w.y});
+        svg.capsule(w.x, w.y, w2.x, w2.y, m.eps_v.get_d(), "#1f77b4", 0.45);
+        for (double th : samples(0, E, 16)) {
+          const P2d z = rot(th, {w.x - px, w.y - py});
+          svg.capsule(px + z.x, py + z.y, px + z.x, py + z.y, eps, "#2ca02c", 0.08);
+        }
+      }
+      svg.polygon(part, "fill:none;stroke:black;stroke-width:1");
+      svg.text(
+          8, -8,
+          "mm: orange, static edges +- eps_a " +
+              to_rounded(env.sources.statics.empty() ? Rational(0) : env.sources.statics[0].eps_a,
+                         4) +
+              "; blue, part edges +- eps_v " + to_rounded(m.eps_v, 4) +
+              "; green, Uv of each vertex (eps_prpgv " + to_rounded(m.eps_prpgv, 4) + ", E " +
+              degrees_text(m.eps_phirphig.radians.hi) + " deg)",
+          10);
+    };
+    const std::string where = " at (" + to_rounded(at.x, 3) + ", " + to_rounded(at.y, 3) + ", " +
+                              degrees_display(at.phi) + " deg) (chapter 3)";
+    const double pad = 0.05 * std::max(x1 - x0, y1 - y0) + 1;
+    Svg whole(x0 - pad, y0 - pad, x1 + pad, y1 + pad);
+    draw(whole);
+    out.push_back({"parts.svg", whole.str(task.file + ": " + variant +
+                                          " parts with their tolerance zones" + where)});
+    const double half =
+        4 * (eps + m.eps_v.get_d() + E * std::hypot(focus.x - px, focus.y - py)) + 0.2;
+    Svg zoom(focus.x - half, focus.y - half, focus.x + half, focus.y + half);
+    draw(zoom);
+    out.push_back({"parts_zoom.svg", zoom.str(task.file + ": " + variant +
+                                              " tolerance zones near a moving vertex" + where)});
+  }
   // Uv (fig. 4.1) of every vertex and Ul (figs. 4.7, 4.8) of every edge, in
   // the world at the given configuration.
   for (int i = 0; i < nb; ++i) {
@@ -344,6 +473,72 @@ std::vector<std::pair<std::string, std::string>> envelope_pictures(const Contact
       out.push_back({name, svg.str(task.file + ": " + variant + " Ul of moving edge " +
                                    std::to_string(i) + " (thesis figs. 4.6-4.8)")});
     }
+  }
+  // The CGAL region of the cell at phi (the union of the cuts over the cell),
+  // with the exact membership of that union as dots.
+  for (int id : model.by_name()) {
+    const ContactEnvelope& e = env.contacts[static_cast<std::size_t>(id)];
+    const Turn tp = Turn::of(at.phi);
+    const EnvelopeCell* cell = nullptr;
+    for (const EnvelopeCell& c : e.cells)
+      if (!cell && direction_in_arc(c.lo.direction(), c.hi.direction(), tp.direction())) cell = &c;
+    if (!cell) continue;
+    const CellRegion region = cell_region(model, e, *cell, env.requested_slack);
+    const auto cycles = region.boundary();
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    for (const auto& cycle : cycles)
+      for (const RegionCurve& c : cycle)
+        for (int k = 0; k <= 8; ++k) {
+          double x = c.x1 + (c.x2 - c.x1) * k / 8, y = c.y1 + (c.y2 - c.y1) * k / 8;
+          if (c.arc) {  // the arc's point at the same fraction of its angle
+            const double a1 = std::atan2(c.y1 - c.cy, c.x1 - c.cx),
+                         a2 = std::atan2(c.y2 - c.cy, c.x2 - c.cx);
+            double d = a2 - a1;
+            if (c.ccw && d < 0) d += 2 * std::numbers::pi;
+            if (!c.ccw && d > 0) d -= 2 * std::numbers::pi;
+            x = c.cx + c.radius * std::cos(a1 + d * k / 8);
+            y = c.cy + c.radius * std::sin(a1 + d * k / 8);
+          }
+          x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+        }
+    if (x0 > x1) continue;
+    // A view at least half as tall as wide, and about as wide as tall (room
+    // for the header).
+    const double big = std::max(x1 - x0, y1 - y0);
+    const double grow_x = std::max(0.0, big - (x1 - x0)) / 2,
+                 grow_y = std::max(0.0, big / 2 - (y1 - y0)) / 2;
+    x0 -= grow_x, x1 += grow_x, y0 -= grow_y, y1 += grow_y;
+    const double pad = 0.06 * big + 1e-3;
+    Svg svg(x0 - pad, y0 - pad, x1 + pad, y1 + pad);
+    svg.region(cycles, "fill:#1f77b4;fill-opacity:0.18;stroke:#1f77b4;stroke-width:1");
+    draw_cut(svg, model, e, phi, "#ff7f0e", 0.35);
+    const double w = x1 - x0 + 2 * pad, hgt = y1 - y0 + 2 * pad;
+    const int nx = w >= hgt ? 31 : std::max(3, static_cast<int>(31 * w / hgt));
+    const int ny = hgt >= w ? 31 : std::max(3, static_cast<int>(31 * hgt / w));
+    int inside = 0, outside_region = 0;
+    for (int ix = 0; ix < nx; ++ix) {
+      for (int iy = 0; iy < ny; ++iy) {
+        const Point2 q{Rational(x0 - pad + w * (ix + 0.5) / nx),
+                       Rational(y0 - pad + hgt * (iy + 0.5) / ny)};
+        const bool in = cut_contains(model, e, q, cell->theta);
+        inside += in ? 1 : 0;
+        outside_region += in && !region.contains(q) ? 1 : 0;
+        svg.dot(q.x.get_d(), q.y.get_d(), in, in ? "#000000" : "#888888");
+      }
+    }
+    const RegionStats& st = region.stats();
+    char slack_text[32];
+    std::snprintf(slack_text, sizeof slack_text, "%.1e", st.slack.get_d());
+    svg.text(8, -8,
+             "blue: region, " + std::to_string(st.arcs) + " arcs, " + std::to_string(st.segments) +
+                 " segments, slack " + slack_text + " mm; orange: CUl at phi; exact union: " +
+                 std::to_string(inside) + " dots, " + std::to_string(outside_region) + " outside",
+             10);
+    out.push_back({"region_" + file_name(e.name) + ".svg",
+                   svg.str(task.file + ": " + variant + " region of " + e.name + " over cell " +
+                           std::to_string(cell->topology_cell) + " [" +
+                           to_rounded(Rational(turn_degrees(cell->lo)), 3) + ", " +
+                           to_rounded(Rational(turn_degrees(cell->hi)), 3) + "] deg")});
   }
   // CUl cut at phi (figs. 4.2-4.4), around one end of the patch, with exact
   // membership dots; and the section across l_a (fig. 4.5) for type 1.
