@@ -15,4 +15,4 @@ echo "where the goal (50, 25, 0) lies:"
 build/release/apps/fineplan locate default 50 25 0
 build/release/apps/fineplan uncertainty default --json out/uncertainty.json --svg out/uncertainty
 echo "fineplan: topology in out/cspace.json; G-Nom in out/gnom.svg; slices in out/cspace/;"
-echo "          envelopes in out/uncertainty.json; pictures in out/uncertainty/"
+echo "          envelopes and cell regions in out/uncertainty.json; pictures in out/uncertainty/"
