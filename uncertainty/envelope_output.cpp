@@ -418,7 +418,7 @@ std::vector<std::pair<std::string, std::string>> envelope_pictures(const Contact
     Svg whole(x0 - pad, y0 - pad, x1 + pad, y1 + pad);
     draw(whole);
     out.push_back({"parts.svg", whole.str(task.file + ": " + variant +
-                                          " parts with their tolerance zones" + where)});
+                                          " parts and tolerance zones (to scale)" + where)});
     const double half =
         4 * (eps + m.eps_v.get_d() + E * std::hypot(focus.x - px, focus.y - py)) + 0.2;
     Svg zoom(focus.x - half, focus.y - half, focus.x + half, focus.y + half);
