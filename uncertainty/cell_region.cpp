@@ -6,6 +6,7 @@
 #include <CGAL/Cartesian.h>
 #include <CGAL/General_polygon_set_2.h>
 #include <CGAL/Gps_circle_segment_traits_2.h>
+#include <CGAL/convex_hull_2.h>
 #include <CGAL/gmpxx.h>
 
 #include <algorithm>
@@ -262,27 +263,13 @@ struct Builder {
   void tangent_piece(const Point2& a1, const Point2& a2, const Point2& P1, const Point2& T,
                      const Point2& P2) {
     ++stats.tangent_pieces;
-    std::vector<Point2> pts;
+    std::vector<RPoint> pts, corners;
     for (const Point2& a : {a1, a2})
-      for (const Point2& q : {P1, T, P2}) pts.push_back(add(a, q));
-    // Convex hull, counter-clockwise, collinear points dropped (monotone chain).
-    std::sort(pts.begin(), pts.end(), [](const Point2& p, const Point2& q) {
-      return p.x < q.x || (p.x == q.x && p.y < q.y);
-    });
-    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+      for (const Point2& q : {P1, T, P2}) pts.push_back(rp(add(a, q)));
+    // Counter-clockwise, collinear points dropped.
+    CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(corners));
     std::vector<Point2> hull;
-    for (int pass = 0; pass < 2; ++pass) {
-      const std::size_t base = hull.size();
-      for (const Point2& p : pts) {
-        while (hull.size() >= base + 2 &&
-               sign(cross(sub(hull[hull.size() - 1], hull[hull.size() - 2]),
-                          sub(p, hull[hull.size() - 2]))) <= 0)
-          hull.pop_back();
-        hull.push_back(p);
-      }
-      hull.pop_back();
-      std::reverse(pts.begin(), pts.end());
-    }
+    for (const RPoint& c : corners) hull.push_back({c.x(), c.y()});
     convex(hull);
     for (std::size_t k = 0; k < hull.size(); ++k) band(hull[k], hull[(k + 1) % hull.size()]);
   }
