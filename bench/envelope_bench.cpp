@@ -75,25 +75,11 @@ double turn_rad(const Turn& t) {
   return 2 * std::atan2(t.u.get_d(), t.w.get_d());
 }
 
-// The float build of cut_contains over a cell's rotations (doubles, as
-// envelope_contains_float).
+// The float build of the cell's predicate: cut_contains_float over its rotations.
 bool cell_contains_float(const ContactModel& model, const ContactEnvelope& e,
                          const EnvelopeCell& cell, double x, double y) {
-  const BasicContact& c = model.contacts()[e.contact];
-  const Task& t = model.task();
-  const Polygon& B = t.moving.vertices;
-  const Polygon& A = t.statics[static_cast<std::size_t>(c.object)].vertices;
-  auto dp = [](const Point2& p) { return DoublePoint{p.x.get_d(), p.y.get_d()}; };
-  auto at = [](const Polygon& p, int i) {
-    return p[static_cast<std::size_t>(i % static_cast<int>(p.size()))];
-  };
-  const double from = turn_rad(cell.theta.from), to = turn_rad(cell.theta.to);
-  if (c.type == ContactType::VertexOnEdge)
-    return arc_within_double({x, y}, dp(at(B, c.moving)), from, to, cell.theta.whole,
-                             dp(at(A, c.fixed)), dp(at(A, c.fixed + 1)), e.r.get_d());
-  const Point2 a = at(A, c.fixed);
-  return arc_within_double({0, 0}, {a.x.get_d() - x, a.y.get_d() - y}, -to, -from, cell.theta.whole,
-                           dp(at(B, c.moving)), dp(at(B, c.moving + 1)), e.r.get_d());
+  return cut_contains_float(model, e, x, y, turn_rad(cell.theta.from), turn_rad(cell.theta.to),
+                            cell.theta.whole);
 }
 
 Rational dyadic(double v, int bits = 30) {

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -60,6 +61,14 @@ bool member(const SweptSegment& s, const Point2& p, const Rational& r) {
   return arc_within(kOrigin, Point2{p.x - s.c1.x, p.y - s.c1.y}, back, s.v1, s.v2, r);
 }
 
+// The exact predicate of a set: is p in it, with the radius r?
+using Predicate = std::function<bool(const Point2& p, const Rational& r)>;
+
+// The swept segment's predicate.
+Predicate of(const SweptSegment& s) {
+  return [s](const Point2& p, const Rational& r) { return member(s, p, r); };
+}
+
 struct Counts {
   int superset_checks = 0, superset_misses = 0;
   int tight_checks = 0, tight_misses = 0;
@@ -76,16 +85,17 @@ std::string str(const Point2& p) {
 }
 
 // Points of the set and of the region, both ways, around `inside` (a point
-// of the set) within `reach`.
-void check(const SweptSegment& s, const CellRegion& region, const Point2& inside, double reach,
-           int random_points, int rays, unsigned seed, Counts& n) {
-  const Rational grown = s.r + region.stats().slack;
+// of the set) within `reach`; the set's radius is r.
+void check(const Predicate& member, const Rational& r, const CellRegion& region,
+           const Point2& inside, double reach, int random_points, int rays, unsigned seed,
+           Counts& n) {
+  const Rational grown = r + region.stats().slack;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> coord(-reach, reach);
   const long den = 1 << 16;
   auto near = [&](double x) { return frac(std::lround(x * den), den); };
   auto probe = [&](const Point2& p) {
-    const bool in_set = member(s, p, s.r);
+    const bool in_set = member(p, r);
     const bool in_region = region.contains(p);
     if (in_set) {
       ++n.superset_checks;
@@ -96,7 +106,7 @@ void check(const SweptSegment& s, const CellRegion& region, const Point2& inside
     }
     if (in_region) {
       ++n.tight_checks;
-      if (!member(s, p, grown)) {
+      if (!member(p, grown)) {
         ++n.tight_misses;
         if (n.reports.size() < 5)
           n.reports.push_back("in the region, not within slack of the set: " + str(p));
@@ -114,7 +124,7 @@ void check(const SweptSegment& s, const CellRegion& region, const Point2& inside
     for (int pass = 0; pass < 2; ++pass) {
       auto in = [&](const Rational& t) {
         const Point2 p{inside.x + t * dir.x, inside.y + t * dir.y};
-        return pass == 0 ? member(s, p, s.r) : region.contains(p);
+        return pass == 0 ? member(p, r) : region.contains(p);
       };
       Rational lo(0), hi(1);
       if (!in(lo) || in(hi)) continue;
@@ -196,7 +206,8 @@ TEST_P(RandomSweeps, RegionContainsTheSetAndLiesWithinItsSlack) {
                                                  s.c1.y + s.theta.from.apply(s.v1).y};
     const double reach = 60 + 2 * s.r.get_d();
     const int before = n.superset_misses + n.tight_misses;
-    check(s, region, inside, reach, kSanitized ? 40 : 300, kSanitized ? 8 : 40, 1000 + k, n);
+    check(of(s), s.r, region, inside, reach, kSanitized ? 40 : 300, kSanitized ? 8 : 40, 1000 + k,
+          n);
     if (n.superset_misses + n.tight_misses > before || st.polygons == 0)
       ADD_FAILURE() << "case " << k << ": c1 " << str(s.c1) << " v1 " << str(s.v1) << " c2 "
                     << str(s.c2) << " v2 " << str(s.v2) << " theta "
@@ -246,8 +257,8 @@ TEST(CellRegion, ChecksCatchWrongRadii) {
     // Checked against s (r = 2): the predicate is s's, the region the wrong one's.
     const CellRegion r_half = swept_segment_region(half, frac(1, 1000));
     const CellRegion r_twice = swept_segment_region(twice, frac(1, 1000));
-    check(s, r_half, inside, 40, 200, 20, 500 + k, small);
-    check(s, r_twice, inside, 40, 200, 20, 600 + k, large);
+    check(of(s), s.r, r_half, inside, 40, 200, 20, 500 + k, small);
+    check(of(s), s.r, r_twice, inside, 40, 200, 20, 600 + k, large);
   }
   EXPECT_GT(small.superset_misses, 0);
   EXPECT_GT(large.tight_misses, 0);
@@ -311,8 +322,15 @@ TEST_P(Cells, RegionsContainTheirCutsAndLieWithinTheirSlack) {
                                           : Point2{s.c1.x + s.theta.from.apply(s.v1).x,
                                                    s.c1.y + s.theta.from.apply(s.v1).y};
       EXPECT_TRUE(cut_contains(model, env, inside, cell.theta));
-      check(s, region, inside, 4 + 4 * env.r.get_d(), kSanitized ? 10 : 40, kSanitized ? 4 : 12,
-            static_cast<unsigned>(97 * c + k), n);
+      // Checked against the envelope's own predicate (cut_contains, with r
+      // changed as needed), not against the sweep the region was built from.
+      ContactEnvelope with_r = env;
+      const Predicate cut = [&](const Point2& p, const Rational& r) {
+        with_r.r = r;
+        return cut_contains(model, with_r, p, cell.theta);
+      };
+      check(cut, env.r, region, inside, 4 + 4 * env.r.get_d(), kSanitized ? 10 : 40,
+            kSanitized ? 4 : 12, static_cast<unsigned>(97 * c + k), n);
     }
   }
   for (const std::string& r : n.reports) ADD_FAILURE() << f.name << ": " << r;

@@ -104,16 +104,14 @@ std::vector<std::pair<Turn, Turn>> quarter_pieces(const TurnRange& range) {
     return out;
   }
   const Point2 d1 = range.from.direction(), d2 = range.to.direction();
-  // Directions relative to `from`, to order the cuts counter-clockwise.
-  const Turn back = range.from.inverse();
+  // Ordered counter-clockwise by their rotation from `from`.
   std::vector<std::pair<Rational, Turn>> cuts;
   if (!same_direction(d1, d2)) {
     for (const Turn& a : axes) {
       const Point2 da = a.direction();
       if (same_direction(da, d1) || same_direction(da, d2)) continue;
       if (!direction_in_arc(d1, d2, da)) continue;
-      Turn rel{a.u * back.w + a.w * back.u, a.w * back.w - a.u * back.u};
-      cuts.emplace_back(pseudo_angle(rel.direction()), a);
+      cuts.emplace_back(pseudo_angle(relative(range.from, a).direction()), a);
     }
   }
   std::sort(cuts.begin(), cuts.end(),
@@ -342,11 +340,23 @@ const RegionStats& CellRegion::stats() const {
   return impl_->stats;
 }
 
-std::vector<std::vector<RegionCurve>> CellRegion::boundary() const {
+namespace {
+// Every boundary cycle of the set: the outer boundary of each polygon, then
+// its holes.
+template <class F>
+void for_each_cycle(const GSet& set, F&& f) {
   std::vector<GPwh> parts;
-  impl_->set.polygons_with_holes(std::back_inserter(parts));
+  set.polygons_with_holes(std::back_inserter(parts));
+  for (const GPwh& p : parts) {
+    if (!p.is_unbounded()) f(p.outer_boundary(), false);
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) f(*h, true);
+  }
+}
+}  // namespace
+
+std::vector<std::vector<RegionCurve>> CellRegion::boundary() const {
   std::vector<std::vector<RegionCurve>> out;
-  auto cycle = [&](const GPolygon& pg) {
+  for_each_cycle(impl_->set, [&](const GPolygon& pg, bool) {
     std::vector<RegionCurve> curves;
     for (auto it = pg.curves_begin(); it != pg.curves_end(); ++it) {
       RegionCurve rc;
@@ -365,11 +375,7 @@ std::vector<std::vector<RegionCurve>> CellRegion::boundary() const {
       curves.push_back(rc);
     }
     out.push_back(std::move(curves));
-  };
-  for (const GPwh& p : parts) {
-    if (!p.is_unbounded()) cycle(p.outer_boundary());
-    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) cycle(*h);
-  }
+  });
   return out;
 }
 
@@ -384,7 +390,7 @@ CellRegion swept_segment_region(const SweptSegment& s, const Rational& slack, bo
   b.room = slack / 4;
   if (sign(s.r) == 0) {
     // W can be a segment or have whiskers, which a regularized polygon set
-    // cannot hold: thicken by a quarter of the slack.
+    // cannot hold: thicken by an eighth of the slack.
     b.r = slack / 8;
     b.grown = b.r;
     b.room = slack / 8;
@@ -456,20 +462,11 @@ CellRegion swept_segment_region(const SweptSegment& s, const Rational& slack, bo
   CellRegion out;
   out.impl_->set.join(b.polys.begin(), b.polys.end());
   RegionStats st = b.stats;
-  std::vector<GPwh> parts;
-  out.impl_->set.polygons_with_holes(std::back_inserter(parts));
-  for (const GPwh& p : parts) {
-    ++st.polygons;
-    auto count = [&](const GPolygon& pg) {
-      for (auto it = pg.curves_begin(); it != pg.curves_end(); ++it)
-        ++(it->is_circular() ? st.arcs : st.segments);
-    };
-    count(p.outer_boundary());
-    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) {
-      ++st.holes;
-      count(*h);
-    }
-  }
+  for_each_cycle(out.impl_->set, [&](const GPolygon& pg, bool hole) {
+    ++(hole ? st.holes : st.polygons);
+    for (auto it = pg.curves_begin(); it != pg.curves_end(); ++it)
+      ++(it->is_circular() ? st.arcs : st.segments);
+  });
   out.impl_->stats = st;
   return out;
 }

@@ -490,6 +490,24 @@ bool envelope_contains(const ContactModel& model, const ContactEnvelope& env, co
   return cut_contains(model, env, Point2{x, y}, arc_at(env, t));
 }
 
+bool cut_contains_float(const ContactModel& model, const ContactEnvelope& env, double x, double y,
+                        double from, double to, bool whole) {
+  const BasicContact& c = model.contacts()[static_cast<std::size_t>(env.contact)];
+  const Task& task = model.task();
+  const Polygon& B = task.moving.vertices;
+  const Polygon& A = task.statics[static_cast<std::size_t>(c.object)].vertices;
+  auto dp = [](const Point2& p) { return DoublePoint{p.x.get_d(), p.y.get_d()}; };
+  const double r = env.r.get_d();
+  if (c.type == ContactType::VertexOnEdge)
+    return arc_within_double({x, y}, dp(B[static_cast<std::size_t>(c.moving)]), from, to, whole,
+                             dp(A[static_cast<std::size_t>(c.fixed)]), dp(vertex(A, c.fixed + 1)),
+                             r);
+  const Point2& a = A[static_cast<std::size_t>(c.fixed)];
+  return arc_within_double({0, 0}, {a.x.get_d() - x, a.y.get_d() - y}, -to, -from, whole,
+                           dp(B[static_cast<std::size_t>(c.moving)]), dp(vertex(B, c.moving + 1)),
+                           r);
+}
+
 bool envelope_contains_float(const ContactModel& model, const ContactEnvelope& env, double x,
                              double y, double phi) {
   const double two_pi = 2 * std::numbers::pi;
@@ -504,20 +522,7 @@ bool envelope_contains_float(const ContactModel& model, const ContactEnvelope& e
                in_arc(phi, turn_radians(s.extended.from), turn_radians(s.extended.to));
   if (!in_range) return false;
   const double E = env.whole_turn ? std::numbers::pi : 2 * std::atan(env.tau.get_d());
-  const BasicContact& c = model.contacts()[static_cast<std::size_t>(env.contact)];
-  const Task& task = model.task();
-  const Polygon& B = task.moving.vertices;
-  const Polygon& A = task.statics[static_cast<std::size_t>(c.object)].vertices;
-  auto dp = [](const Point2& p) { return DoublePoint{p.x.get_d(), p.y.get_d()}; };
-  const double r = env.r.get_d();
-  if (c.type == ContactType::VertexOnEdge)
-    return arc_within_double({x, y}, dp(B[static_cast<std::size_t>(c.moving)]), phi - E, phi + E,
-                             env.whole_turn, dp(A[static_cast<std::size_t>(c.fixed)]),
-                             dp(vertex(A, c.fixed + 1)), r);
-  const Point2& a = A[static_cast<std::size_t>(c.fixed)];
-  return arc_within_double({0, 0}, {a.x.get_d() - x, a.y.get_d() - y}, -phi - E, -phi + E,
-                           env.whole_turn, dp(B[static_cast<std::size_t>(c.moving)]),
-                           dp(vertex(B, c.moving + 1)), r);
+  return cut_contains_float(model, env, x, y, phi - E, phi + E, env.whole_turn);
 }
 
 bool cut_meets_segment(const ContactModel& model, const ContactEnvelope& env, const Point2& p1,

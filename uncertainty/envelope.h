@@ -107,6 +107,11 @@ bool envelope_contains(const ContactModel& model, const ContactEnvelope& env, co
 bool envelope_contains_float(const ContactModel& model, const ContactEnvelope& env, double x,
                              double y, double phi_radians);
 
+// The float build of cut_contains: the arc's rotations from `from` to `to`
+// (radians, counter-clockwise) or every rotation.
+bool cut_contains_float(const ContactModel& model, const ContactEnvelope& env, double x, double y,
+                        double from, double to, bool whole);
+
 // Does some configuration (p, theta-range) with p on the segment [p1, p2] lie
 // in the cut for the given rotations? Exact (the positions' segment ⊕ the arc).
 bool cut_meets_segment(const ContactModel& model, const ContactEnvelope& env, const Point2& p1,
