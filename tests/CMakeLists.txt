@@ -2,6 +2,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(FINEPLAN_SANITIZE)
+  # Golden outputs run the release binaries over every fixture (minutes under
+  # the sanitizers, and the same bytes either way).
+  list(FILTER TEST_SOURCES EXCLUDE REGEX "golden_test\\.cpp$")
+endif()
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -17,6 +22,9 @@ endforeach()
 # The command-line test runs the binaries.
 if(TARGET cli_test)
   add_dependencies(cli_test fineplan fineplan-float)
+endif()
+if(TARGET golden_test)
+  add_dependencies(golden_test fineplan)
 endif()
 if(TARGET sweep_test)
   add_dependencies(sweep_test fineplan)
