@@ -3,7 +3,7 @@
 find_package(CLI11 REQUIRED)
 function(fineplan_app name policy)
   add_executable(${name} main.cpp)
-  target_link_libraries(${name} PRIVATE fineplan::uncertainty CLI11::CLI11)
+  target_link_libraries(${name} PRIVATE fineplan::io CLI11::CLI11)
   target_compile_definitions(${name} PRIVATE FINEPLAN_POLICY=${policy})
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
 endfunction()

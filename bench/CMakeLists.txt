@@ -8,7 +8,7 @@
 find_package(benchmark REQUIRED)
 
 add_executable(fineplan_bench cspace_bench.cpp)
-target_link_libraries(fineplan_bench PRIVATE fineplan::cspace benchmark::benchmark)
+target_link_libraries(fineplan_bench PRIVATE fineplan::io benchmark::benchmark)
 target_compile_options(fineplan_bench PRIVATE -Wall -Wextra -Wpedantic)
 
 # The topology over orientation, exact vs float (issue 3; bench/RESULTS.md):
@@ -16,7 +16,7 @@ target_compile_options(fineplan_bench PRIVATE -Wall -Wextra -Wpedantic)
 #   valgrind --tool=callgrind --collect-atstart=no \
 #     <dir>/bench/fineplan_topology_bench --once block_corner exact
 add_executable(fineplan_topology_bench topology_bench.cpp)
-target_link_libraries(fineplan_topology_bench PRIVATE fineplan::cspace benchmark::benchmark)
+target_link_libraries(fineplan_topology_bench PRIVATE fineplan::io benchmark::benchmark)
 target_compile_options(fineplan_topology_bench PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(fineplan_topology_bench PRIVATE
   FINEPLAN_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
@@ -25,7 +25,7 @@ target_compile_definitions(fineplan_topology_bench PRIVATE
 # The position envelopes (issue 4; bench/RESULTS.md "Envelopes"):
 #   <dir>/bench/fineplan_envelope_bench [benchmark flags]
 add_executable(fineplan_envelope_bench envelope_bench.cpp)
-target_link_libraries(fineplan_envelope_bench PRIVATE fineplan::uncertainty benchmark::benchmark)
+target_link_libraries(fineplan_envelope_bench PRIVATE fineplan::io benchmark::benchmark)
 target_compile_options(fineplan_envelope_bench PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(fineplan_envelope_bench PRIVATE
   FINEPLAN_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"

@@ -65,7 +65,7 @@
 #include "cspace/contact_model.h"
 #include "cspace/policy.h"
 #include "cspace/slice.h"
-#include "kernel/filter.h"
+#include "kernel/impl/interval.h"
 #include "kernel/orientation.h"
 #include "kernel/task.h"
 
@@ -316,9 +316,9 @@ const Fixture& fixture(int n) {
 }
 
 void set_filter_counters(benchmark::State& state, double calls) {
-  const FilterCounters fc = filter_counters();
-  const double ok = static_cast<double>(fc.filter_success) / calls;
-  const double fb = static_cast<double>(fc.exact_fallback) / calls;
+  const PredicateCount fc = predicate_totals();
+  const double ok = static_cast<double>(fc.filtered) / calls;
+  const double fb = static_cast<double>(fc.exact) / calls;
   state.counters["filter_ok"] = ok;
   state.counters["fallback"] = fb;
   state.counters["fb_frac"] = ok + fb > 0 ? fb / (ok + fb) : 0.0;
@@ -328,7 +328,7 @@ template <class P>
 void BM_classify(benchmark::State& state, int n, bool degenerate) {
   const Fixture& f = fixture(n);
   const std::vector<Config>& batch = degenerate ? f.degenerate : f.generic;
-  filter_counters().reset();
+  reset_predicate_counts();
   FINEPLAN_CALLGRIND_TOGGLE();
   for (auto _ : state) {
     for (const Config& c : batch) {
@@ -348,7 +348,7 @@ template <class P>
 void BM_slice(benchmark::State& state, int n, bool degrees) {
   const Fixture& f = fixture(n);
   const Orientation& phi = degrees ? f.phi_degrees : f.phi_rational;
-  filter_counters().reset();
+  reset_predicate_counts();
   std::size_t vertices = 0, edges = 0;
   FINEPLAN_CALLGRIND_TOGGLE();
   for (auto _ : state) {

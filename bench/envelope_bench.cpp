@@ -39,6 +39,7 @@
 
 #include "cspace/classify.h"
 #include "cspace/topology.h"
+#include "kernel/predicate.h"
 #include "kernel/task.h"
 #include "uncertainty/cell_region.h"
 #include "uncertainty/envelope.h"
@@ -269,15 +270,15 @@ int main(int argc, char** argv) {
         [i, name](benchmark::State& st) {
           Case& c = cases()[i];
           std::size_t k = 0, in = 0;
-          filter_counters().reset();
+          reset_predicate_counts();
           for (auto _ : st) {
             const Query& q = c.queries[k++ % c.queries.size()];
             in += envelope_contains(c.model, c.cu.contacts[static_cast<std::size_t>(q.contact)],
                                     q.x, q.y, q.phi);
           }
           rows()[name].members = in;
-          rows()[name].filter_ok = filter_counters().filter_success;
-          rows()[name].fallback = filter_counters().exact_fallback;
+          rows()[name].filter_ok = predicate_totals().filtered;
+          rows()[name].fallback = predicate_totals().exact;
         })
         ->Unit(benchmark::kMicrosecond)
         ->MeasureProcessCPUTime();

@@ -55,7 +55,7 @@
 #include "cspace/float_topology.h"
 #include "cspace/primary_states.h"
 #include "cspace/sweep.h"
-#include "kernel/filter.h"
+#include "kernel/impl/interval.h"
 #include "kernel/task.h"
 
 namespace {
@@ -133,7 +133,8 @@ struct Row {
   std::size_t contacts = 0;
   double exact_s = 0, float_s = 1e300;
   EventStats stats;
-  FilterCounters filter;
+  PredicateCount filter;
+  std::vector<PredicateCount> predicates;
   std::unique_ptr<Sweep> exact;
   std::unique_ptr<PrimaryStates> states;
   FloatTopology topo;
@@ -141,12 +142,13 @@ struct Row {
 
 void bench_exact(benchmark::State& state, const ContactModel* model, Row* row) {
   for (auto _ : state) {
-    filter_counters().reset();
+    reset_predicate_counts();
     const double t0 = cpu_seconds();
     auto s = std::make_unique<Sweep>(sweep(*model));
     auto ps = std::make_unique<PrimaryStates>(primary_states(*model, *s));
     row->exact_s = cpu_seconds() - t0;
-    row->filter = filter_counters();
+    row->filter = predicate_totals();
+    row->predicates = predicate_counts();
     row->stats = s->stats;
     row->exact = std::move(s);
     row->states = std::move(ps);
@@ -155,8 +157,8 @@ void bench_exact(benchmark::State& state, const ContactModel* model, Row* row) {
   state.counters["candidates"] = static_cast<double>(st.parallel_candidates + st.triple_candidates);
   state.counters["isolations"] = static_cast<double>(st.root_isolations);
   state.counters["real_events"] = static_cast<double>(st.real_events);
-  state.counters["filter_ok"] = static_cast<double>(row->filter.filter_success);
-  state.counters["fallbacks"] = static_cast<double>(row->filter.exact_fallback);
+  state.counters["filter_ok"] = static_cast<double>(row->filter.filtered);
+  state.counters["fallbacks"] = static_cast<double>(row->filter.exact);
   state.counters["states"] = static_cast<double>(row->states->states.size());
 }
 
@@ -236,10 +238,10 @@ int main(int argc, char** argv) {
         st.real_events
             ? static_cast<double>(st.root_isolations) / static_cast<double>(st.real_events)
             : 0.0,
-        static_cast<unsigned long long>(r.filter.filter_success),
-        static_cast<unsigned long long>(r.filter.exact_fallback), r.topo.stats.root_solves,
-        d.exact_events, d.float_events, d.exact_states, d.float_states, d.events_missing,
-        d.events_extra, d.states_missing, d.states_extra, d.c_vertices_missing, d.c_vertices_extra,
+        static_cast<unsigned long long>(r.filter.filtered),
+        static_cast<unsigned long long>(r.filter.exact), r.topo.stats.root_solves, d.exact_events,
+        d.float_events, d.exact_states, d.float_states, d.events_missing, d.events_extra,
+        d.states_missing, d.states_extra, d.c_vertices_missing, d.c_vertices_extra,
         d.c_vertices_moved);
     for (const std::string& line : d.details)
       std::fprintf(stderr, "  [%s] %s\n", name.c_str(), line.c_str());

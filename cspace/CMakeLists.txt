@@ -2,4 +2,5 @@
 # topology over orientation (and its float build, which finds polynomial roots
 # with Eigen's companion-matrix solver).
 file(GLOB CSPACE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-fineplan_library(cspace SOURCES ${CSPACE_SOURCES} DEPS fineplan::kernel nlohmann_json::nlohmann_json Eigen3::Eigen)
+fineplan_library(cspace SOURCES ${CSPACE_SOURCES} DEPS fineplan::kernel)
+target_link_libraries(fineplan_cspace PRIVATE Eigen3::Eigen)

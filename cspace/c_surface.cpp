@@ -1,5 +1,7 @@
 #include "cspace/c_surface.h"
 
+#include "kernel/impl/interval.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -55,16 +57,23 @@ double to_double(const Rational& q) {
 }  // namespace
 
 CForm CForm::from_exact(const TrigAffine<Rational>& f) {
-  CForm out{f, convert<Interval>(f, &to_interval), convert<double>(f, &to_double)};
-  auto mag = [](const std::array<Interval, 3>& v) {
-    // Interval sups are upper bounds of |coefficient|; the sum is rounded up.
-    double m = 0;
-    for (const Interval& i : v) m += std::max(std::fabs(i.inf()), std::fabs(i.sup()));
-    return m * (1 + 1e-15);
+  CForm out{f, convert<double>(f, &to_double)};
+  out.filterable = true;
+  auto mag = [&out](const std::array<Rational, 3>& v) {
+    // Upper bounds of |coefficient| (interval sups), summed and rounded up.
+    ProtectRounding protect;
+    Interval m(0);
+    for (const Rational& q : v) {
+      const Interval i = to_interval(q);
+      m += Interval(std::max(std::fabs(i.inf()), std::fabs(i.sup())));
+      if (!within_relative_bound(q, q.get_d())) out.filterable = false;
+    }
+    return m.sup();
   };
-  out.mag_x = mag(out.interval.ax);
-  out.mag_y = mag(out.interval.ay);
-  out.mag_b = mag(out.interval.b);
+  out.mag_x = mag(f.ax);
+  out.mag_y = mag(f.ay);
+  out.mag_b = mag(f.b);
+  if (!std::isfinite(out.mag_x + out.mag_y + out.mag_b)) out.filterable = false;
   return out;
 }
 

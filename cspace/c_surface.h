@@ -12,7 +12,6 @@
 
 #include <array>
 
-#include "kernel/filter.h"
 #include "kernel/geometry.h"
 #include "kernel/rational.h"
 
@@ -30,16 +29,19 @@ struct Line {
   FT at(const FT& x, const FT& y) const { return a * x + b * y + c; }
 };
 
-// A C-surface-type function with its exact coefficients and two
-// approximations: a certified interval enclosure and doubles (the float
-// policy, and the semi-static filter of the exact one).
+// A C-surface-type function with its exact coefficients and their doubles
+// (the float policy, and the semi-static filter of the exact one).
 struct CForm {
   TrigAffine<Rational> exact;
-  TrigAffine<Interval> interval;
   TrigAffine<double> approx;
   // Upper bounds of sum |ax_i|, sum |ay_i|, sum |b_i| (for the error bound of
   // the double evaluation; |cos|, |sin| <= 1).
   double mag_x = 0, mag_y = 0, mag_b = 0;
+  // Every double of `approx` is zero or normal, within a relative 2u of its
+  // coefficient (u = 2^-53): the filter's error bound holds. A subnormal or
+  // infinite double (a coefficient outside double's range) has no relative
+  // bound, and the filter leaves such a form to the exact evaluation.
+  bool filterable = false;
 
   static CForm from_exact(const TrigAffine<Rational>& f);
   // -f

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "kernel/algebraic.h"
+#include "kernel/impl/interval.h"
 #include "kernel/root_number.h"
 
 namespace fineplan {
@@ -72,24 +73,30 @@ int float_rank(std::vector<std::array<double, 3>> rows, double eps) {
 namespace {
 
 // Signs of C-surface functions at one configuration with rational phi: a
-// semi-static double filter first, exact rationals when it cannot decide.
+// semi-static double filter first, exact rationals when it cannot decide
+// (predicate "classify.sign").
 //
 // The filter evaluates f in double from doubles of its coefficients, of x, y
 // and of cos, sin. Every input conversion errs by less than 2u relatively
-// (u = 2^-53; mpq_get_d truncates), cos and sin computed from u, w in double
-// by less than 13u absolutely, and each monomial of f passes through at most
-// six further roundings, so |f_double - f| <= 24 u M with
-// M = mag_x |x| + mag_y |y| + mag_b >= the sum of |monomials| (|cos|, |sin|
-// <= 1). A sign is certain when |f_double| > 64 u M (the margin also covers
-// the rounding of M itself); otherwise, or when M is so small or so large that
-// underflow or overflow could matter, the exact value decides.
+// (u = 2^-53; mpq_get_d truncates) when the double is normal or zero, cos and
+// sin computed from u, w in double by less than 13u absolutely, and each
+// monomial of f passes through at most six further roundings, so
+// |f_double - f| <= 24 u M with M = mag_x |x| + mag_y |y| + mag_b >= the sum
+// of |monomials| (|cos|, |sin| <= 1); an underflow inside a product errs by
+// at most 2^-1074, far below 40 u M for M > 1e-200. A sign is certain when
+// |f_double| > 64 u M (the margin also covers the rounding of M itself).
+// The exact value decides when M is so small or so large that underflow or
+// overflow could matter, or when an input double is subnormal or infinite
+// (no relative bound: a coefficient of 1e-315 times x = 5e119 errs by more
+// than the bound, repro s1_subnormal; so does a subnormal x times 1e307).
 class ExactOracle {
  public:
   ExactOracle(const Rational& x, const Rational& y, const Orientation& phi)
       : x_(x), y_(y), phi_(phi), xd_(x.get_d()), yd_(y.get_d()) {
     double u = phi.u().get_d(), w = phi.w().get_d();
-    if (!std::isfinite(u) || !std::isfinite(w) || std::fabs(u) > 1e150 || w > 1e150) {
-      usable_ = false;  // t too large for doubles: every sign exact
+    if (!std::isfinite(u) || !std::isfinite(w) || std::fabs(u) > 1e150 || w > 1e150 ||
+        !within_relative_bound(x, xd_) || !within_relative_bound(y, yd_)) {
+      usable_ = false;  // t or a coordinate outside double's normal range: every sign exact
       return;
     }
     double n = u * u + w * w;
@@ -101,34 +108,15 @@ class ExactOracle {
 
   // sign(f - k) for a constant k (k = 0 for the C-surface itself).
   int sign(const CForm& f, const Rational* k = nullptr) {
-    if (usable_) {
-      const auto& a = f.approx;
-      double v = (a.ax[0] + cd_ * a.ax[1] + sd_ * a.ax[2]) * xd_ +
-                 (a.ay[0] + cd_ * a.ay[1] + sd_ * a.ay[2]) * yd_ +
-                 (a.b[0] + cd_ * a.b[1] + sd_ * a.b[2]);
-      double m = f.mag_x * ax_ + f.mag_y * ay_ + f.mag_b;
-      if (k) {
-        double kd = k->get_d();
-        v -= kd;
-        m += std::fabs(kd);
-      }
-      if (m > 1e-200 && m < 1e200) {
-        double bound = 64 * 0x1p-53 * m;
-        if (v > bound) {
-          ++filter_counters().filter_success;
-          return 1;
-        }
-        if (v < -bound) {
-          ++filter_counters().filter_success;
-          return -1;
-        }
-      }
-    }
-    ++filter_counters().exact_fallback;
-    exact_trig();
-    Rational e = evaluate(f.exact, x_, y_, c_, s_);
-    if (k) e -= *k;
-    return sgn(e);
+    static thread_local PredicateStats stats("classify.sign");
+    return filtered(
+        stats, [&]() { return approx_sign(f, k); },
+        [&]() {
+          exact_trig();
+          Rational e = evaluate(f.exact, x_, y_, c_, s_);
+          if (k) e -= *k;
+          return sgn(e);
+        });
   }
 
   std::array<Rational, 3> gradient(const CForm& f) {
@@ -141,6 +129,26 @@ class ExactOracle {
   }
 
  private:
+  std::optional<int> approx_sign(const CForm& f, const Rational* k) const {
+    if (!usable_ || !f.filterable) return std::nullopt;
+    const auto& a = f.approx;
+    double v = (a.ax[0] + cd_ * a.ax[1] + sd_ * a.ax[2]) * xd_ +
+               (a.ay[0] + cd_ * a.ay[1] + sd_ * a.ay[2]) * yd_ +
+               (a.b[0] + cd_ * a.b[1] + sd_ * a.b[2]);
+    double m = f.mag_x * ax_ + f.mag_y * ay_ + f.mag_b;
+    if (k) {
+      const double kd = k->get_d();
+      if (!within_relative_bound(*k, kd)) return std::nullopt;
+      v -= kd;
+      m += std::fabs(kd);
+    }
+    if (!(m > 1e-200 && m < 1e200)) return std::nullopt;
+    const double bound = 64 * 0x1p-53 * m;
+    if (v > bound) return 1;
+    if (v < -bound) return -1;
+    return std::nullopt;
+  }
+
   void exact_trig() {
     if (have_trig_) return;
     c_ = phi_.cos();

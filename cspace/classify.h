@@ -23,7 +23,8 @@ struct Classification {
 };
 
 // The configuration (x, y, phi) with rational phi. ExactPolicy: every sign
-// exact (interval filter, exact fallback, counted in filter_counters()).
+// exact (a semi-static double filter, exact fallback, counted as predicate
+// "classify.sign", kernel/predicate.h).
 // FloatPolicy: doubles with FloatPolicy::eps.
 template <class P>
 Classification classify(const ContactModel& model, const Rational& x, const Rational& y,

@@ -127,7 +127,7 @@
 #include <tuple>
 #include <utility>
 
-#include "kernel/filter.h"
+#include "kernel/impl/interval.h"
 
 namespace fineplan {
 
@@ -375,6 +375,8 @@ std::pair<Interval, Interval> trig_enclosure(const std::optional<Rational>& lo,
           Interval(to_interval(*smin).inf(), to_interval(*smax).sup())};
 }
 
+// An interval box (rule B). Its bounds come from bounds_of(), so they are
+// never NaN; an infinite bound (a value beyond double's range) meets all.
 struct Box {
   double xlo, xhi, ylo, yhi;
   bool meets(const Box& o) const {
@@ -748,7 +750,9 @@ class EventFinder {
       const Point2& a = static_vertex(vps_[v].object, vps_[v].a);
       Interval x = to_interval(a.x) - rb[vps_[v].b].first;
       Interval y = to_interval(a.y) - rb[vps_[v].b].second;
-      vp_box_[v] = {x.inf(), x.sup(), y.inf(), y.sup()};
+      const auto [xlo, xhi] = bounds_of(x);
+      const auto [ylo, yhi] = bounds_of(y);
+      vp_box_[v] = {xlo, xhi, ylo, yhi};
     }
     patch_box_.resize(model_.contacts().size());
     for (int id : candidates_) {

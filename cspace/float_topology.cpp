@@ -29,7 +29,6 @@
 #include <tuple>
 
 #include "cspace/classify.h"
-#include "cspace/json_output.h"
 
 namespace fineplan {
 namespace {
@@ -1094,12 +1093,6 @@ std::string decimal17(double v) {
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }
-// {"t": number | "inf" | "-inf", "deg": "DECIMAL"}
-nlohmann::json orientation_json_double(double t, bool infinite, bool minus = false) {
-  if (infinite) return {{"t", "inf"}, {"deg", minus ? "-180" : "180"}};
-  return {{"t", t}, {"deg", decimal17(2 * std::atan(t) * 180 / std::numbers::pi)}};
-}
-
 double approx(const AlgebraicReal& t) {
   auto [lo, hi] = t.bounds(Rational(1, Integer(1) << 80));
   return Rational((lo + hi) / 2).get_d();
@@ -1198,43 +1191,6 @@ FloatTopology float_topology(const ContactModel& model,
   return topo;
 }
 
-nlohmann::json float_topology_json(const ContactModel& model, const FloatTopology& topo) {
-  nlohmann::json events = nlohmann::json::array(), cells = nlohmann::json::array(),
-                 states = nlohmann::json::array(), adjacency = nlohmann::json::array();
-  for (const FloatEvent& e : topo.events) {
-    nlohmann::json j = orientation_json_double(e.t, e.infinite);
-    nlohmann::json kinds = nlohmann::json::array();
-    for (EventKind k : e.kinds) kinds.push_back(to_string(k));
-    j["kinds"] = kinds;
-    j["slice"] = slice_json<FloatPolicy>(model, e.slice);
-    events.push_back(j);
-  }
-  for (const FloatCell& c : topo.cells)
-    cells.push_back({{"interval",
-                      {orientation_json_double(c.lo, c.from_minus_infinity, true),
-                       orientation_json_double(c.hi, std::isinf(c.hi))}},
-                     {"sample", orientation_json_double(c.sample_t, false)},
-                     {"slice", slice_json<FloatPolicy>(model, c.slice)}});
-  for (const FloatState& s : topo.states)
-    states.push_back(
-        {{"id", s.id},
-         {"contacts", contacts_json(model, s.contacts)},
-         {"order", s.order},
-         {"dim", s.dim},
-         {"orientations",
-          {orientation_json_double(s.lo_t, s.lo_infinite, s.lo_infinite && s.lo_t < 0),
-           orientation_json_double(s.hi_t, s.hi_infinite)}},
-         {"through_180", s.wraps || s.whole_circle},
-         {"sample",
-          {{"x", s.x}, {"y", s.y}, {"orientation", orientation_json_double(s.t, s.t_infinite)}}}});
-  for (auto [a, b] : topo.adjacency) adjacency.push_back({a, b});
-  return {{"arithmetic", FloatPolicy::name},
-          {"critical_orientations", events},
-          {"cells", cells},
-          {"states", states},
-          {"adjacency", adjacency}};
-}
-
 FloatTopology float_topology_from_exact(const ContactModel& model, const Sweep& sweep,
                                         const PrimaryStates& ps) {
   (void)model;
@@ -1287,14 +1243,7 @@ FloatTopology float_topology_from_exact(const ContactModel& model, const Sweep& 
     }
     f.states.push_back(std::move(fs));
   }
-  auto [begin, end] = boost::edges(ps.graph);
-  for (auto it = begin; it != end; ++it) {
-    const int a = static_cast<int>(boost::source(*it, ps.graph));
-    const int b = static_cast<int>(boost::target(*it, ps.graph));
-    f.adjacency.emplace_back(std::min(a, b), std::max(a, b));
-  }
-  std::sort(f.adjacency.begin(), f.adjacency.end());
-  f.adjacency.erase(std::unique(f.adjacency.begin(), f.adjacency.end()), f.adjacency.end());
+  for (auto [a, b] : ps.graph.edges()) f.adjacency.emplace_back(a, b);
   return f;
 }
 

@@ -19,8 +19,6 @@
 // and compare_topologies matches within 1e-6 max(1, |t|) in t and 1e-6 mm.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -105,18 +103,6 @@ struct FloatTopology {
 // progress(done, total) is called after each slice.
 FloatTopology float_topology(const ContactModel& model,
                              const std::function<void(std::size_t, std::size_t)>& progress = {});
-
-// INTERFACE §4 `cspace` with doubles:
-// {"arithmetic": "float",
-//  "critical_orientations": [{"t": number | "inf", "deg": "DECIMAL", "kinds": [..]}],
-//  "cells": [{"interval": [O1, O2], "sample": O, "slice": SLICE}],
-//  "states": [{"id", "contacts": [names], "order", "dim", "orientations": [O1, O2], "through_180",
-//              "sample": {"x", "y", "orientation": O}}],
-//  "adjacency": [[ID, ID], ...]}
-// with O = {"t": number | "inf", "deg": "DECIMAL"} (phi = -180 deg, the lower end
-// from t = -inf: {"t": "inf", "deg": "-180"}), as cspace/topology_output.cpp;
-// critical orientations also carry their "slice", states "through_180".
-nlohmann::json float_topology_json(const ContactModel& model, const FloatTopology& topo);
 
 // The exact topology in the float form (doubles within 1e-15 of the exact
 // values; slices rounded coordinate-wise): a reference for compare_topologies.

@@ -9,6 +9,7 @@
 #include "cspace/c_edge_curve.h"
 #include "cspace/classify.h"
 #include "kernel/polynomial.h"
+#include "kernel/predicate.h"
 
 namespace fineplan {
 namespace {
@@ -58,25 +59,46 @@ bool on_segment(const RPt& p, const RPt& a, const RPt& b, bool open) {
 // coordinates (RootNumber::approx). Two points that are equal have
 // approximations within 2e-15 of their magnitude, far inside the tolerance, so
 // a test refused by the filter is certainly false; the rest are decided
-// exactly.
+// exactly. Beyond 1e300 a double may overflow and the filter refuses nothing.
 struct Approx {
   double x, y;
 };
 Approx approx(const RPt& p) {
   return {p.x.approx(), p.y.approx()};
 }
+bool in_range(Approx a) {
+  return std::abs(a.x) < 1e300 && std::abs(a.y) < 1e300;
+}
 double tolerance(Approx a, Approx b) {
   return 1e-9 * (1 + std::max({std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)}));
 }
 bool may_be_same(Approx a, Approx b) {
+  if (!in_range(a) || !in_range(b)) return true;
   const double tol = tolerance(a, b);
   return std::abs(a.x - b.x) <= tol && std::abs(a.y - b.y) <= tol;
 }
 // p may lie on the closed segment [a, b]: inside its bounding box.
 bool may_be_on(Approx p, Approx a, Approx b) {
+  if (!in_range(p) || !in_range(a) || !in_range(b)) return true;
   const double tol = tolerance(a, b) + tolerance(p, p);
   return p.x >= std::min(a.x, b.x) - tol && p.x <= std::max(a.x, b.x) + tol &&
          p.y >= std::min(a.y, b.y) - tol && p.y <= std::max(a.y, b.y) + tol;
+}
+
+// same() and on_segment() behind the filters above (predicates
+// "states.same_point", "states.on_segment"): a refusal is certain.
+bool same_filtered(const RPt& p, Approx pa, const RPt& q, Approx qa) {
+  static thread_local PredicateStats stats("states.same_point");
+  return filtered(
+      stats, [&]() { return may_be_same(pa, qa) ? std::nullopt : std::optional<bool>(false); },
+      [&]() { return same(p, q); });
+}
+bool on_segment_filtered(const RPt& p, Approx pa, const RPt& a, Approx aa, const RPt& b, Approx ba,
+                         bool open) {
+  static thread_local PredicateStats stats("states.on_segment");
+  return filtered(
+      stats, [&]() { return may_be_on(pa, aa, ba) ? std::nullopt : std::optional<bool>(false); },
+      [&]() { return on_segment(p, a, b, open); });
 }
 
 struct UnionFind {
@@ -210,11 +232,11 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
       };
       for (std::size_t v = 0; v < curves.size(); ++v) {
         for (std::size_t x = 0; x < el.vertex.size(); ++x)
-          if (may_be_same(lim_approx[v], el.vertex_approx[x]) && same(lim[v], el.vertex[x]))
+          if (same_filtered(lim[v], lim_approx[v], el.vertex[x], el.vertex_approx[x]))
             relate(cell_vnode[c][v], ev_vnode[k][x]);
         for (std::size_t x = 0; x < el.edge.size(); ++x)
-          if (may_be_on(lim_approx[v], el.edge_approx[x].first, el.edge_approx[x].second) &&
-              on_segment(lim[v], el.edge[x].first, el.edge[x].second, true))
+          if (on_segment_filtered(lim[v], lim_approx[v], el.edge[x].first, el.edge_approx[x].first,
+                                  el.edge[x].second, el.edge_approx[x].second, true))
             relate(cell_vnode[c][v], ev_enode[k][x]);
       }
       for (std::size_t j = 0; j < sl.edges.size(); ++j) {
@@ -224,7 +246,7 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
         const RPt& p2 = lim[v2];
         const Approx a1 = lim_approx[v1], a2 = lim_approx[v2];
         for (std::size_t x = 0; x < el.vertex.size(); ++x)
-          if (may_be_on(el.vertex_approx[x], a1, a2) && on_segment(el.vertex[x], p1, p2, false))
+          if (on_segment_filtered(el.vertex[x], el.vertex_approx[x], p1, a1, p2, a2, false))
             relate(cell_enode[c][j], ev_vnode[k][x]);
         for (std::size_t x = 0; x < el.edge.size(); ++x) {
           const auto& [q1, q2] = el.edge[x];
@@ -353,10 +375,10 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
     }
   }
   // G-Nom.
-  out.graph = GNom(out.states.size());
+  out.graph = GNom(static_cast<int>(out.states.size()));
   for (auto [a, b] : adjacent) {
     int sa = state_of[a], sb = state_of[b];
-    if (sa != sb) boost::add_edge(sa, sb, out.graph);
+    if (sa != sb) out.graph.add_edge(sa, sb);
   }
   // Element -> state maps.
   out.cell_edge_state.resize(nc);

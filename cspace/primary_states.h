@@ -10,11 +10,10 @@
 // states when the closure of one meets the other (5.3.1).
 #pragma once
 
-#include <boost/graph/adjacency_list.hpp>
-
 #include <vector>
 
 #include "cspace/c_edge_curve.h"
+#include "cspace/gnom.h"
 #include "cspace/sweep.h"
 
 namespace fineplan {
@@ -38,8 +37,6 @@ struct PrimaryState {
   bool on_edge = false;  // the sample's element: an edge (else a vertex)
   int element = 0;       // index of that edge or vertex in its slice
 };
-
-using GNom = boost::adjacency_list<boost::setS, boost::vecS, boost::undirectedS>;
 
 struct PrimaryStates {
   std::vector<PrimaryState> states;

@@ -8,7 +8,7 @@
 #include <set>
 #include <type_traits>
 
-#include "kernel/filter.h"
+#include "kernel/impl/interval.h"
 
 namespace fineplan {
 namespace {
@@ -69,35 +69,50 @@ struct FPoint {
   }
 };
 
+// The side of q with respect to l (predicate "slice.side"): the interval
+// evaluation under the slice's protected rounding, exact when it is uncertain.
 template <class P>
 int sign_at(const FLine<P>& l, const FPoint<P>& q) {
   if constexpr (P::filtered) {
-    if (auto s = certain_sign(l.approx.at(q.approx.x, q.approx.y))) {
-      ++filter_counters().filter_success;
-      return *s;
-    }
-    ++filter_counters().exact_fallback;
+    static thread_local PredicateStats stats("slice.side");
+    return filtered(
+        stats,
+        [&]() {
+          return unless_uncertain(
+              [&]() { return certain_sign(l.approx.at(q.approx.x, q.approx.y)); });
+        },
+        [&]() { return P::sign(l.line.at(q.p.x, q.p.y)); });
   }
   return P::sign(l.line.at(q.p.x, q.p.y));
 }
 
+// A pruning box; comparisons are written so that a NaN bound never excludes
+// (the box stays conservative).
 struct Box {
   double xlo, xhi, ylo, yhi;
-  bool contains(double x, double y) const { return x >= xlo && x <= xhi && y >= ylo && y <= yhi; }
+  static Box everything() { return {-HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL}; }
+  bool contains(double x, double y) const {
+    return !(x < xlo) && !(x > xhi) && !(y < ylo) && !(y > yhi);
+  }
   bool meets(const Box& o) const {
-    return xlo <= o.xhi && o.xlo <= xhi && ylo <= o.yhi && o.ylo <= yhi;
+    return !(xlo > o.xhi) && !(o.xlo > xhi) && !(ylo > o.yhi) && !(o.ylo > yhi);
   }
 };
 
 // A conservative box around a segment given by exact (or float) endpoints:
-// the doubles of exact values are within a relative 2^-52, the margin covers
-// that many times over.
+// the doubles of exact values are within a relative 2^-52 (RootNumber::approx:
+// 1e-15), the margin covers that many times over, and an absolute 1e-12 covers
+// subnormal doubles. Beyond 1e300 (where a double may overflow) the box is
+// the whole plane.
 template <class P>
 Box box_of(const Pt<FTof<P>>& a, const Pt<FTof<P>>& b) {
   double ax = P::to_double(a.x), ay = P::to_double(a.y), bx = P::to_double(b.x),
          by = P::to_double(b.y);
-  double scale = 1 + std::max({std::fabs(ax), std::fabs(ay), std::fabs(bx), std::fabs(by)});
-  double m = scale * (P::exact ? 1e-12 : 1e-7);  // to_double: within 1e-15 relative
+  double big = std::max({std::fabs(ax), std::fabs(ay), std::fabs(bx), std::fabs(by)});
+  if constexpr (P::exact)
+    if (!(big < 1e300)) return Box::everything();
+  double scale = 1 + big;
+  double m = scale * (P::exact ? 1e-12 : 1e-7);
   return {std::min(ax, bx) - m, std::max(ax, bx) + m, std::min(ay, by) - m, std::max(ay, by) + m};
 }
 

@@ -10,4 +10,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 
 fineplan_library(kernel
   SOURCES ${KERNEL_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/default_task.cpp
-  DEPS CGAL::CGAL PkgConfig::GMPXX PkgConfig::MPFR yaml-cpp)
+  DEPS CGAL::CGAL PkgConfig::GMPXX PkgConfig::MPFR)
+# yaml-cpp only behind kernel/task_file.cpp (the reader); tests that read
+# expectation files link it themselves.
+target_link_libraries(fineplan_kernel PRIVATE yaml-cpp)

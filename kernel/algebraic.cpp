@@ -17,7 +17,8 @@
 #include <stdexcept>
 
 #include "kernel/certified.h"
-#include "kernel/filter.h"
+#include "kernel/impl/interval.h"
+#include "kernel/predicate.h"
 
 namespace fineplan {
 namespace {
@@ -104,7 +105,9 @@ struct AlgebraicReal::Impl {
 namespace {
 
 // The sign of c0 + c1 x + ... over the interval x if the interval evaluation
-// (Horner, rounding toward +inf under protection) decides it.
+// (Horner, rounding toward +inf under protection) decides it. Coefficients
+// beyond double's range enclose as [DBL_MAX, inf] (to_interval), so the
+// evaluation stays an enclosure, or NaN and undecided.
 template <class Coefficient>
 std::optional<int> filtered_sign(const std::vector<Coefficient>& c,
                                  const std::pair<double, double>& box) {
@@ -164,6 +167,10 @@ AlgebraicReal AlgebraicReal::from_isolating_interval(const std::vector<Integer>&
   return inside.front();
 }
 
+// Signs of polynomials at the number (predicate "algebraic.sign_at"): a
+// rational number is evaluated exactly; an irrational one is filtered by the
+// interval Horner evaluation at a cached double box around it, then decided
+// by CGAL's Sign_at_1.
 int AlgebraicReal::sign_at(const std::vector<Integer>& polynomial) const {
   std::vector<Integer> c = trimmed(polynomial);
   if (c.empty()) return 0;
@@ -174,21 +181,27 @@ int AlgebraicReal::sign_at(const std::vector<Integer>& polynomial) const {
   // collapses the interval to a point, violating the low < high precondition
   // of its next Descartes test (CGAL 5.5.1; caught by the debug build).
   if (auto r = rational_value()) return sgn(evaluate(c, *r));
-  if (auto s = filtered_sign(c, box())) return *s;
-  return static_cast<int>(kernel().sign_at_1_object()(to_polynomial(c), impl_->root));
+  static thread_local PredicateStats stats("algebraic.sign_at");
+  return filtered(
+      stats, [&]() { return filtered_sign(c, box()); },
+      [&]() {
+        return static_cast<int>(kernel().sign_at_1_object()(to_polynomial(c), impl_->root));
+      });
 }
 
 int AlgebraicReal::sign_at(const std::vector<Rational>& polynomial) const {
-  // The interval filter first (on the rational coefficients, saving the
-  // integer conversion); an interval that cannot decide falls back to CGAL.
-  if (!rational_value()) {
-    std::size_t n = polynomial.size();
-    while (n > 0 && polynomial[n - 1] == 0) --n;
-    if (n > 1) {
-      if (auto s = filtered_sign(polynomial, box())) return *s;
-    }
-  }
-  return sign_at(integer_multiple(polynomial));
+  std::size_t n = polynomial.size();
+  while (n > 0 && polynomial[n - 1] == 0) --n;
+  if (n <= 1 || rational_value()) return sign_at(integer_multiple(polynomial));
+  // The interval filter on the rational coefficients (saving the integer
+  // conversion); an interval that cannot decide falls back to CGAL.
+  static thread_local PredicateStats stats("algebraic.sign_at");
+  return filtered(
+      stats, [&]() { return filtered_sign(polynomial, box()); },
+      [&]() {
+        const std::vector<Integer> c = trimmed(integer_multiple(polynomial));
+        return static_cast<int>(kernel().sign_at_1_object()(to_polynomial(c), impl_->root));
+      });
 }
 
 std::pair<double, double> AlgebraicReal::box() const {

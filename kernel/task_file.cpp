@@ -613,13 +613,25 @@ Task Parser::run(const std::string& text) {
     const std::vector<YAML::Node> items = list(f->value, key, 2, "a list [lower, upper]");
     const Orientation lower = orientation(items[0], index(key, 0));
     const Orientation upper = orientation(items[1], index(key, 1));
-    if (lower > upper) {
+    // Bounds written in degrees 360 or more apart are the whole circle (taken
+    // modulo 360, [-180, 180] would be the single orientation 180).
+    const auto lower_deg = parse_rational(items[0].Scalar());
+    const auto upper_deg = parse_rational(items[1].Scalar());
+    const bool whole = lower_deg && upper_deg && *upper_deg - *lower_deg >= 360;
+    if (!whole && lower > upper && sgn(lower.w()) == 0) {
+      fail(at(items[0]), index(key, 0),
+           "a window cannot start at " + items[0].Scalar() +
+               " degrees: that is 180 modulo 360, the top of the circle",
+           "start it just above (e.g. -179.999), or write [-180, 180] for the whole circle");
+    }
+    if (!whole && lower > upper) {
       fail(at(f->value), key,
            "the lower bound " + items[0].Scalar() + " lies above the upper bound " +
                items[1].Scalar() + " (angles are taken modulo 360 into (-180, 180])",
-           "list the lower bound first; a window cannot wrap across 180 degrees");
+           "list the lower bound first; a window cannot wrap across 180 degrees (omit the "
+           "window, or write [-180, 180], for the whole circle)");
     }
-    task.orientation_window = std::array<Orientation, 2>{lower, upper};
+    if (!whole) task.orientation_window = std::array<Orientation, 2>{lower, upper};
   }
   if (const Field* f = view.find("friction")) {
     task.friction = number(f->value, "friction");

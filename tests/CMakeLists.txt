@@ -10,7 +10,7 @@ endif()
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE fineplan::uncertainty GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE fineplan::io yaml-cpp GTest::gtest GTest::gtest_main)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(${name} PRIVATE
     FINEPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -22,6 +22,9 @@ endforeach()
 # The command-line test runs the binaries.
 if(TARGET cli_test)
   add_dependencies(cli_test fineplan fineplan-float)
+endif()
+if(TARGET repro_test)
+  add_dependencies(repro_test fineplan)
 endif()
 if(TARGET golden_test)
   add_dependencies(golden_test fineplan)

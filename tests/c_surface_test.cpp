@@ -3,6 +3,7 @@
 // gradient in (x, y, phi) equal what the rotated polygons give directly.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <random>
 
@@ -87,14 +88,17 @@ TEST_P(CSurface, FormsEqualDirectGeometry) {
     EXPECT_EQ(l.a, gx) << k.name;
     EXPECT_EQ(l.b, gy) << k.name;
     EXPECT_EQ(phi_derivative(k.surface.exact, c, s).at(x, y), gphi) << k.name;
-    // The interval copy encloses the exact value.
-    ProtectRounding protect;
-    Interval iv = evaluate(k.surface.interval, to_interval(x), to_interval(y), to_interval(c),
-                           to_interval(s));
-    EXPECT_LE(iv.inf(), iv.sup());
-    Rational lo(iv.inf()), hi(iv.sup());
-    EXPECT_LE(lo, F) << k.name;
-    EXPECT_GE(hi, F) << k.name;
+    // The doubles of the form evaluate within the stated bound of
+    // classify's semi-static filter, 24 u M (u = 2^-53).
+    ASSERT_TRUE(k.surface.filterable) << k.name;
+    const auto& a = k.surface.approx;
+    const double cd = c.get_d(), sd = s.get_d(), xd = x.get_d(), yd = y.get_d();
+    const double v = (a.ax[0] + cd * a.ax[1] + sd * a.ax[2]) * xd +
+                     (a.ay[0] + cd * a.ay[1] + sd * a.ay[2]) * yd +
+                     (a.b[0] + cd * a.b[1] + sd * a.b[2]);
+    const double m =
+        k.surface.mag_x * std::fabs(xd) + k.surface.mag_y * std::fabs(yd) + k.surface.mag_b;
+    EXPECT_LE(abs(Rational(v) - F), Rational(24 * 0x1p-53 * m)) << k.name;
     ++checked;
   }
   EXPECT_EQ(checked, 10000);

@@ -37,7 +37,7 @@
 #include "cspace/primary_states.h"
 #include "cspace/sweep.h"
 #include "kernel/algebraic.h"
-#include "kernel/filter.h"
+#include "kernel/impl/interval.h"
 #include "kernel/root_number.h"
 #include "kernel/task.h"
 #include "tests/support/fixtures.h"

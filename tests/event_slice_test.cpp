@@ -9,8 +9,8 @@
 #include <filesystem>
 
 #include "cspace/classify.h"
-#include "cspace/json_output.h"
 #include "cspace/slice.h"
+#include "io/json_output.h"
 #include "support/fixtures.h"
 #include "support/names.h"
 

@@ -9,6 +9,7 @@
 //   - float_topology never throws on the corpus, and its JSON has the
 //     INTERFACE §4 shape.
 #include "cspace/float_topology.h"
+#include "io/float_json.h"
 
 #include <gtest/gtest.h>
 

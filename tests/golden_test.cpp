@@ -120,8 +120,13 @@ Sections uncertainty_sections(const std::string& text) {
 Sections read_golden(const fs::path& p) {
   Sections out;
   std::ifstream in(p);
-  std::string key, value;
-  while (in >> key >> value) out[key] = value;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string key, value;
+    if (fields >> key >> value) out[key] = value;
+  }
   return out;
 }
 

@@ -1,8 +1,6 @@
 // Primary states and G-Nom over the certified sweep (thesis 5.2-5.3.1).
 #include <gtest/gtest.h>
 
-#include <boost/graph/connected_components.hpp>
-
 #include <filesystem>
 
 #include "cspace/primary_states.h"
@@ -39,8 +37,7 @@ TEST(States, BlockInCornerGoalIsACVertexAndGNomIsConnected) {
       EXPECT_EQ(v.at.y, 25);
     }
   EXPECT_EQ(found, 1);
-  std::vector<int> component(boost::num_vertices(ps.graph));
-  EXPECT_EQ(boost::connected_components(ps.graph, component.data()), 1);
+  EXPECT_EQ(ps.graph.connected_components(), 1);
   // The flush C-edge (bottom on the floor) exists at exactly one orientation.
   const std::vector<std::string> flush{"v0/corner.e2", "v1/corner.e2"};
   int flush_states = 0;

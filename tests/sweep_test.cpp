@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <memory>
 
-#include "cspace/json_output.h"
 #include "cspace/sweep.h"
+#include "io/json_output.h"
 #include "support/fixtures.h"
 #include "support/names.h"
 

@@ -8,8 +8,6 @@
 // C-vertices or at the window.
 #include <gtest/gtest.h>
 
-#include <boost/graph/adjacency_list.hpp>
-
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -323,11 +321,10 @@ void AdjacentStatesHaveDifferentOrders(const Fixture& fixture) {
   const Sweep& sw = c.topo.sweep;
   const PrimaryStates& ps = c.topo.states;
   ASSERT_FALSE(ps.states.empty());
-  auto [ei, ee] = boost::edges(ps.graph);
   int edges = 0, redundant = 0;
-  for (auto it = ei; it != ee; ++it) {
-    const auto* a = &ps.states[boost::source(*it, ps.graph)];
-    const auto* b = &ps.states[boost::target(*it, ps.graph)];
+  for (auto [ia, ib] : ps.graph.edges()) {
+    const auto* a = &ps.states[static_cast<std::size_t>(ia)];
+    const auto* b = &ps.states[static_cast<std::size_t>(ib)];
     if (a->contacts.size() > b->contacts.size()) std::swap(a, b);  // b: the larger set
     EXPECT_TRUE(std::includes(
         b->contacts.begin(), b->contacts.end(), a->contacts.begin(), a->contacts.end(),
@@ -372,8 +369,8 @@ void CEdgesEndInCVertices(const Fixture& fixture) {
   for (const auto& s : ps.states) {
     if (s.order != 2 || s.dim != 1 || s.cell < 0) continue;
     bool ends = s.whole_circle;  // a closed C-edge around the whole circle has no end
-    auto [ai, ae] = boost::adjacent_vertices(s.id, ps.graph);
-    for (auto it = ai; it != ae; ++it) ends |= ps.states[*it].order == 3;
+    for (int n : ps.graph.neighbours(s.id))
+      ends |= ps.states[static_cast<std::size_t>(n)].order == 3;
     if (model.task().orientation_window) {
       const auto& w = *model.task().orientation_window;
       ends |= compare(s.lo, OrientationValue::of(w[0])) == 0 ||

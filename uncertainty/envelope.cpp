@@ -1,5 +1,7 @@
 #include "uncertainty/envelope.h"
 
+#include "kernel/polynomial.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -225,37 +227,55 @@ SpanEnd extend_end(const ContactModel& model, const BasicContact& c, const std::
   return end;
 }
 
-// The outward normal of the static side at a contact, at orientation phi
-// (radians, double: it only chooses the conservative branch): the static
-// edge's (d_y, -d_x) for type 1, minus the turned moving edge's for type 2.
-std::pair<double, double> static_normal(const ContactModel& model, int k, double phi) {
+// The outward normal of the static side at a contact as polynomials in
+// t = tan(phi/2), times 1 + t^2 > 0 (a factor that changes no sign below):
+// the static edge's (d_y, -d_x) for type 1, minus the turned moving edge's
+// -(R mu) for type 2 (qpoly::lift_trig).
+struct LiftedNormal {
+  QPoly x, y;
+};
+LiftedNormal static_normal(const ContactModel& model, int k) {
   const BasicContact& c = model.contacts()[static_cast<std::size_t>(k)];
   const Task& task = model.task();
   if (c.type == ContactType::VertexOnEdge) {
     const Polygon& A = task.statics[static_cast<std::size_t>(c.object)].vertices;
     const Point2& a1 = A[static_cast<std::size_t>(c.fixed)];
     const Point2& a2 = vertex(A, c.fixed + 1);
-    return {Rational(a2.y - a1.y).get_d(), -Rational(a2.x - a1.x).get_d()};
+    return {qpoly::lift_trig(a2.y - a1.y, 0, 0), qpoly::lift_trig(a1.x - a2.x, 0, 0)};
   }
   const Polygon& B = task.moving.vertices;
   const Point2& b1 = B[static_cast<std::size_t>(c.moving)];
   const Point2& b2 = vertex(B, c.moving + 1);
-  const double mx = Rational(b2.y - b1.y).get_d(), my = -Rational(b2.x - b1.x).get_d();
-  return {-(std::cos(phi) * mx - std::sin(phi) * my), -(std::sin(phi) * mx + std::cos(phi) * my)};
+  const Rational mx = b2.y - b1.y, my = b1.x - b2.x;
+  // -(R mu) = -(cos mx - sin my, sin mx + cos my).
+  return {qpoly::lift_trig(0, -mx, my), qpoly::lift_trig(0, -my, -mx)};
 }
 
 // A point of the static feature of a contact: the start of its edge (type
 // 1) or its vertex (type 2).
-std::pair<double, double> static_point(const ContactModel& model, int k) {
+const Point2& static_point(const ContactModel& model, int k) {
   const BasicContact& c = model.contacts()[static_cast<std::size_t>(k)];
-  const Point2& a = model.task()
-                        .statics[static_cast<std::size_t>(c.object)]
-                        .vertices[static_cast<std::size_t>(c.fixed)];
-  return {a.x.get_d(), a.y.get_d()};
+  return model.task()
+      .statics[static_cast<std::size_t>(c.object)]
+      .vertices[static_cast<std::size_t>(c.fixed)];
 }
 
-double sqrt_up(const Rational& x) {
-  return std::nextafter(std::sqrt(x.get_d()), HUGE_VAL) * (1 + 1e-15);
+// The least integer above sqrt(x), x >= 0: floor(sqrt(floor(x))) + 1.
+Rational integer_above_sqrt(const Rational& x) {
+  Integer f = x.get_num() / x.get_den(), r;
+  mpz_sqrt(r.get_mpz_t(), f.get_mpz_t());
+  return Rational(r + 1);
+}
+
+// A certified upper bound, in radians, of the counter-clockwise extent from
+// `from` to `to`, in [0, 2 pi]: the angle of the relative rotation
+// (u_t w_f - w_t u_f : w_t w_f + u_t u_f), made non-negative.
+Rational extent_upper(const Turn& from, const Turn& to, const Rational& slack) {
+  const Turn rel{to.u * from.w - to.w * from.u, to.w * from.w + to.u * from.u};
+  const Point2 d = rel.direction();
+  if (sign(d.y) == 0 && sign(d.x) > 0) return 0;
+  const Rational a = atan2_bounds(d.y, d.x, slack).hi;
+  return sign(d.y) < 0 ? Rational(a + 2 * pi_bounds(slack).hi) : a;
 }
 
 }  // namespace
@@ -293,7 +313,7 @@ Envelopes envelopes(const ContactModel& model, const Topology& topo, Variant var
   Rational reach2(0);
   for (const Point2& b : task.moving.vertices)
     reach2 = std::max(reach2, Rational(b.x * b.x + b.y * b.y));
-  Rational reach = Rational(static_cast<long>(std::ceil(sqrt_up(reach2)))) + 1;
+  const Rational reach = integer_above_sqrt(reach2) + 1;
   // ε_prpgv is exact (a sum), whatever the slack: a first, coarse call gives
   // it, the angle slack follows, and the sources are certified to that.
   out.sources = position_uncertainty(task, variant, slack / (8 * reach));
@@ -376,33 +396,34 @@ Envelopes envelopes(const ContactModel& model, const Topology& topo, Variant var
       // unbounded as the depth goes to 0: the thesis's substitutes (1 / L)
       // do not bound it, so the end is unbounded (decision 0010).
       auto jammed_at = [&](const OrientationValue& v, bool minus_inf) -> std::string {
-        double phi = std::numbers::pi;
-        if (!minus_inf && !v.infinite) {
-          auto [lo, hi] = v.t.bounds(Rational(1, 1000000000));
-          phi = 2 * std::atan(Rational((lo + hi) / 2).get_d());
-        }
+        // Exact signs at the end: of a polynomial at a finite t, and at phi =
+        // 180 deg (t = +-inf) of the limit of p(t) / (1 + t^2)^(degree / 2),
+        // its coefficient of t^degree.
+        const bool at_180 = minus_inf || v.infinite;
+        auto sign_at_end = [&](const QPoly& p, std::size_t degree) {
+          if (at_180) return p.size() > degree ? sign(p[degree]) : 0;
+          return v.t.sign_at(p);
+        };
         for (const PrimaryState& t : states) {
           if (!meets_end(t, v, minus_inf)) continue;
-          std::vector<std::pair<double, double>> normals, points;
-          for (int k : t.contacts) {
-            normals.push_back(static_normal(model, k, phi));
-            points.push_back(static_point(model, k));
-          }
+          std::vector<LiftedNormal> normals;
+          for (int k : t.contacts) normals.push_back(static_normal(model, k));
           for (std::size_t a = 0; a < normals.size(); ++a)
             for (std::size_t b = a + 1; b < normals.size(); ++b) {
-              auto [ax, ay] = normals[a];
-              auto [bx, by] = normals[b];
-              const double na = std::hypot(ax, ay), nb = std::hypot(bx, by);
-              if (ax * bx + ay * by > -(1 - 1e-9) * na * nb) continue;
+              const LiftedNormal &na = normals[a], &nb = normals[b];
+              // Antiparallel: na x nb = 0 and na . nb < 0.
+              if (sign_at_end(qpoly::sub(qpoly::mul(na.x, nb.y), qpoly::mul(na.y, nb.x)), 4) != 0)
+                continue;
+              if (sign_at_end(qpoly::add(qpoly::mul(na.x, nb.x), qpoly::mul(na.y, nb.y)), 4) >= 0)
+                continue;
               // Opposite walls, not one line touched from both sides (two
               // collinear faces meeting at a vertex): the contact points lie
               // apart along the normal.
-              const double sep = std::abs(ax * (points[b].first - points[a].first) +
-                                          ay * (points[b].second - points[a].second)) /
-                                 na;
-              const double scale = 1 + std::hypot(points[a].first, points[a].second) +
-                                   std::hypot(points[b].first, points[b].second);
-              if (sep > 1e-9 * scale)
+              const Point2& pa = static_point(model, t.contacts[a]);
+              const Point2& pb = static_point(model, t.contacts[b]);
+              const QPoly sep =
+                  qpoly::add(qpoly::scale(na.x, pb.x - pa.x), qpoly::scale(na.y, pb.y - pa.y));
+              if (sign_at_end(sep, 2) != 0)
                 return model.contacts()[static_cast<std::size_t>(t.contacts[a])].name + " and " +
                        model.contacts()[static_cast<std::size_t>(t.contacts[b])].name;
             }
@@ -426,10 +447,16 @@ Envelopes envelopes(const ContactModel& model, const Topology& topo, Variant var
       }
       auto tau_lo = tan_half_up(span.lo.extension.hi, angle_slack);
       auto tau_hi = tan_half_up(span.hi.extension.hi, angle_slack);
-      double total = extent(span.lo.nominal, span.hi.nominal) + span.lo.extension.hi.get_d() +
-                     span.hi.extension.hi.get_d();
-      if (span.whole || span.lo.unbounded || span.hi.unbounded || !tau_lo || !tau_hi ||
-          total >= 2 * std::numbers::pi - 1e-6) {
+      // The extended span is the whole circle when its certified extent, with
+      // the rotations tau_lo, tau_hi actually applied, may reach 2 pi.
+      bool full = span.whole || span.lo.unbounded || span.hi.unbounded || !tau_lo || !tau_hi;
+      if (!full) {
+        const Rational total = extent_upper(span.lo.nominal, span.hi.nominal, angle_slack) +
+                               2 * atan2_bounds(*tau_lo, 1, angle_slack).hi +
+                               2 * atan2_bounds(*tau_hi, 1, angle_slack).hi;
+        full = total >= 2 * pi_bounds(angle_slack).lo;
+      }
+      if (full) {
         span.extended = {Turn{}, Turn{}, true};
       } else {
         span.extended = {span.lo.nominal.turned(-*tau_lo), span.hi.nominal.turned(*tau_hi), false};

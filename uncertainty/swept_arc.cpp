@@ -1,7 +1,7 @@
 #include "uncertainty/swept_arc.h"
 
 #include "kernel/certified.h"
-#include "kernel/filter.h"
+#include "kernel/impl/interval.h"
 
 #include <cmath>
 
@@ -41,7 +41,7 @@ Point2 Turn::direction() const {
 //
 // The same code runs twice: first with CGAL's interval numbers (every sign
 // must be certain, else Uncertain is thrown), then, only when a sign was
-// uncertain, with rationals (counted in filter_counters()).
+// uncertain, with rationals (predicate "swept_arc.arc_within").
 namespace {
 
 struct Uncertain {};
@@ -222,23 +222,28 @@ RationalBounds degrees_bounds(const Turn& t, const Rational& slack) {
 
 bool arc_within(const Point2& c, const Point2& v, const TurnRange& range, const Point2& s1,
                 const Point2& s2, const Rational& r) {
-  {
-    ProtectRounding guard;
-    try {
-      V2<Interval> iv = interval_v(v);
-      V2<Interval> d1 = range.whole ? iv : interval_turn(range.from, iv);
-      V2<Interval> d2 = range.whole ? iv : interval_turn(range.to, iv);
-      bool out = arc_within_t<Interval>(interval_v(c), iv, range.whole, d1, d2, interval_v(s1),
+  static thread_local PredicateStats stats("swept_arc.arc_within");
+  return filtered(
+      stats,
+      [&]() -> std::optional<bool> {
+        ProtectRounding guard;
+        try {
+          V2<Interval> iv = interval_v(v);
+          V2<Interval> d1 = range.whole ? iv : interval_turn(range.from, iv);
+          V2<Interval> d2 = range.whole ? iv : interval_turn(range.to, iv);
+          return arc_within_t<Interval>(interval_v(c), iv, range.whole, d1, d2, interval_v(s1),
                                         interval_v(s2), to_interval(r));
-      ++filter_counters().filter_success;
-      return out;
-    } catch (const Uncertain&) {
-      ++filter_counters().exact_fallback;
-    }
-  }
-  Point2 d1 = range.whole ? v : range.from.apply(v), d2 = range.whole ? v : range.to.apply(v);
-  return arc_within_t<Rational>(exact_v(c), exact_v(v), range.whole, exact_v(d1), exact_v(d2),
-                                exact_v(s1), exact_v(s2), r);
+        } catch (const Uncertain&) {
+          return std::nullopt;
+        } catch (const CGAL::Uncertain_conversion_exception&) {
+          return std::nullopt;
+        }
+      },
+      [&]() {
+        Point2 d1 = range.whole ? v : range.from.apply(v), d2 = range.whole ? v : range.to.apply(v);
+        return arc_within_t<Rational>(exact_v(c), exact_v(v), range.whole, exact_v(d1), exact_v(d2),
+                                      exact_v(s1), exact_v(s2), r);
+      });
 }
 
 bool arc_within_double(DoublePoint c, DoublePoint v, double from, double to, bool whole,

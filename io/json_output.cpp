@@ -1,4 +1,4 @@
-#include "cspace/json_output.h"
+#include "io/json_output.h"
 
 #include <cstdio>
 #include <stdexcept>

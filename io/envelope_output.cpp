@@ -1,12 +1,12 @@
-#include "uncertainty/envelope_output.h"
+#include "io/envelope_output.h"
 
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <sstream>
 
-#include "cspace/json_output.h"
 #include "cspace/slice.h"
+#include "io/json_output.h"
 #include "kernel/certified.h"
 #include "uncertainty/partition.h"
 

@@ -1,4 +1,4 @@
-#include "cspace/slice_svg.h"
+#include "io/slice_svg.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include "cspace/json_output.h"
+#include "io/json_output.h"
 
 namespace fineplan {
 namespace {

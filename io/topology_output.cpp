@@ -1,12 +1,10 @@
-#include "cspace/topology_output.h"
-
-#include <boost/graph/connected_components.hpp>
+#include "io/topology_output.h"
 
 #include <array>
 #include <cstdio>
 #include <sstream>
 
-#include "cspace/json_output.h"
+#include "io/json_output.h"
 
 namespace fineplan {
 namespace {
@@ -117,15 +115,7 @@ nlohmann::json topology_json(const ContactModel& model, const Topology& topo) {
          {"slice", slice_json(model, c.slice)}});
   for (std::size_t s = 0; s < topo.states.states.size(); ++s)
     states.push_back(state_json(model, topo, static_cast<int>(s)));
-  auto [it, end] = boost::edges(topo.states.graph);
-  std::vector<std::array<int, 2>> pairs;
-  for (; it != end; ++it) {
-    int a = static_cast<int>(boost::source(*it, topo.states.graph));
-    int b = static_cast<int>(boost::target(*it, topo.states.graph));
-    pairs.push_back({std::min(a, b), std::max(a, b)});
-  }
-  std::sort(pairs.begin(), pairs.end());
-  for (auto [a, b] : pairs) adjacency.push_back({a, b});
+  for (auto [a, b] : topo.states.graph.edges()) adjacency.push_back({a, b});
   return {{"arithmetic", "exact"},
           {"critical_orientations", critical},
           {"cells", cells},
@@ -153,10 +143,7 @@ std::string gnom_dot(const ContactModel& model, const Topology& topo) {
     out << "  S" << s.id << " [" << style[s.dim] << ", label=\"S" << s.id << " (order " << s.order
         << ")\\n"
         << names(model, s.contacts, "\\n") << "\"];\n";
-  auto [it, end] = boost::edges(topo.states.graph);
-  for (; it != end; ++it)
-    out << "  S" << boost::source(*it, topo.states.graph) << " -- S"
-        << boost::target(*it, topo.states.graph) << ";\n";
+  for (auto [a, b] : topo.states.graph.edges()) out << "  S" << a << " -- S" << b << ";\n";
   out << "}\n";
   return out.str();
 }
@@ -200,12 +187,10 @@ std::string topology_table(const ContactModel& model, const Topology& topo) {
       << st.pruned_by_box << " (boxes), " << st.pruned_by_enclosure << " (enclosures); "
       << st.root_isolations << " root isolations, " << st.real_events << " real events\n\n";
   out << "cells: " << sw.cells.size() << ", event slices: " << sw.events.size() << "\n";
-  std::vector<int> component(boost::num_vertices(topo.states.graph));
-  const int components =
-      component.empty() ? 0 : boost::connected_components(topo.states.graph, component.data());
+  const int components = topo.states.graph.connected_components();
   out << "primary states: " << topo.states.states.size() << " (C-faces " << dim_count(topo, 2)
       << ", C-edges " << dim_count(topo, 1) << ", C-vertices " << dim_count(topo, 0) << ")\n";
-  out << "G-Nom: " << boost::num_edges(topo.states.graph) << " adjacencies, "
+  out << "G-Nom: " << topo.states.graph.num_edges() << " adjacencies, "
       << (components == 1 ? std::string("connected")
                           : std::to_string(components) + " connected components")
       << "\n";
