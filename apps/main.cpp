@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -263,6 +264,19 @@ int run_uncertainty(const std::string& command, const UncertaintyArgs& a) {
     throw UsageError(
         "--svg needs a configuration to draw at: give --at X Y PHI (the task has no "
         "goal or start configuration)");
+  if (!a.svg_dir.empty()) {
+    // The pictures are drawn in double precision.
+    bool drawable = std::fabs(at->x.get_d()) < 1e150 && std::fabs(at->y.get_d()) < 1e150;
+    for (const Point2& b : model.task().moving.vertices)
+      drawable = drawable && std::fabs(b.x.get_d()) < 1e150 && std::fabs(b.y.get_d()) < 1e150;
+    for (const StaticObject& o : model.task().statics)
+      for (const Point2& v : o.vertices)
+        drawable = drawable && std::fabs(v.x.get_d()) < 1e150 && std::fabs(v.y.get_d()) < 1e150;
+    if (!drawable)
+      throw UsageError(
+          "--svg draws in double precision and the task (or --at) has coordinates beyond "
+          "1e150; leave out --svg, or draw a scaled copy of the task");
+  }
   auto t0 = std::chrono::steady_clock::now();
   EnvelopeRun run = envelope_run(model, a.slack);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -497,7 +511,7 @@ int run(int argc, char** argv) {
       ContactModel model = load_model(task_path);
       check_in_window(model, phi, "PHI");
       Topology topo = topology(model);
-      Location loc = locate(model, topo, x, y, phi);
+      ConfigurationLocation loc = locate(model, topo, x, y, phi);
       nlohmann::json out = classification_json(model, loc.classification, phi);
       out["state"] = loc.state >= 0 ? state_json(model, topo, loc.state) : nlohmann::json();
       std::cout << out.dump() << "\n";

@@ -246,5 +246,18 @@ int main(int argc, char** argv) {
     for (const std::string& line : d.details)
       std::fprintf(stderr, "  [%s] %s\n", name.c_str(), line.c_str());
   }
+  // The exact topology's predicates (kernel/predicate.h): per fixture, every
+  // named predicate's calls, how many the filter decided and how many fell
+  // back to exact arithmetic.
+  std::printf("\n| fixture | predicate | calls | filtered | exact | exact share |\n");
+  std::printf("|---|---|---:|---:|---:|---:|\n");
+  for (const auto& [name, row] : rows) {
+    for (const PredicateCount& c : row->predicates)
+      std::printf(
+          "| %s | %s | %llu | %llu | %llu | %.2f %% |\n", name.c_str(), c.name.c_str(),
+          static_cast<unsigned long long>(c.calls), static_cast<unsigned long long>(c.filtered),
+          static_cast<unsigned long long>(c.exact),
+          c.calls ? 100.0 * static_cast<double>(c.exact) / static_cast<double>(c.calls) : 0.0);
+  }
   return 0;
 }

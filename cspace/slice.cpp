@@ -22,12 +22,14 @@ int cmp(const FTof<P>& a, const FTof<P>& b) {
   return P::compare(a, b);
 }
 
+// The order of points in sorts and maps: lexicographic in P::less (a strict
+// weak order also in the float policy, whose cmp is an eps test).
 template <class P>
 struct PtLess {
   bool operator()(const Pt<FTof<P>>& a, const Pt<FTof<P>>& b) const {
-    int c = cmp<P>(a.x, b.x);
-    if (c != 0) return c < 0;
-    return cmp<P>(a.y, b.y) < 0;
+    if (P::less(a.x, b.x)) return true;
+    if (P::less(b.x, a.x)) return false;
+    return P::less(a.y, b.y);
   }
 };
 
@@ -208,7 +210,7 @@ class SliceBuilder {
         std::vector<FT> values;
         for (int q : Qv) values.push_back(dot<P>(nu, rb_[q]));
         FT h = *std::min_element(values.begin(), values.end(),
-                                 [](const FT& a, const FT& b) { return cmp<P>(a, b) < 0; });
+                                 [](const FT& a, const FT& b) { return P::less(a, b); });
         hp.lines.push_back(FLine<P>::make({nu.x, nu.y, FT(h - dot<P>(nu, a1))}));
         if ((Pv[e] + 1) % na == Pv[(e + 1) % Pv.size()])
           for (std::size_t q = 0; q < Qv.size(); ++q)
@@ -221,7 +223,7 @@ class SliceBuilder {
         std::vector<FT> values;
         for (int a : Pv) values.push_back(dot<P>(mu, static_vertex(o, a)));
         FT h = *std::min_element(values.begin(), values.end(),
-                                 [](const FT& a, const FT& b) { return cmp<P>(a, b) < 0; });
+                                 [](const FT& a, const FT& b) { return P::less(a, b); });
         hp.lines.push_back(FLine<P>::make({FT(-mu.x), FT(-mu.y), FT(h - dot<P>(mu, b1))}));
         if ((Qv[e] + 1) % nb == Qv[(e + 1) % Qv.size()])
           for (std::size_t a = 0; a < Pv.size(); ++a)
@@ -445,7 +447,7 @@ class SliceBuilder {
         }
       }
       std::sort(breaks.begin(), breaks.end(),
-                [](const FT& a, const FT& b) { return cmp<P>(a, b) < 0; });
+                [](const FT& a, const FT& b) { return P::less(a, b); });
       breaks.erase(std::unique(breaks.begin(), breaks.end(),
                                [](const FT& a, const FT& b) { return cmp<P>(a, b) == 0; }),
                    breaks.end());

@@ -51,9 +51,9 @@ Topology topology(const ContactModel& model,
   return out;
 }
 
-Location locate(const ContactModel& model, const Topology& topo, const Rational& x,
-                const Rational& y, const Orientation& phi) {
-  Location loc;
+ConfigurationLocation locate(const ContactModel& model, const Topology& topo, const Rational& x,
+                             const Rational& y, const Orientation& phi) {
+  ConfigurationLocation loc;
   const Sweep& sw = topo.sweep;
   const OrientationValue v = OrientationValue::of(phi);
   for (std::size_t k = 0; k < sw.events.size() && loc.event < 0; ++k)

@@ -26,7 +26,7 @@ Topology topology(const ContactModel& model,
 
 // Where an exact configuration lies: in the C-obstacle, free, or on the
 // closure of the C-obstacle in exactly one primary state.
-struct Location {
+struct ConfigurationLocation {
   Classification classification;
   int state = -1;  // >= 0 iff classification.kind == Contact
   // Where in the sweep: a cell (cell >= 0) or an event (event >= 0); both -1
@@ -39,8 +39,8 @@ struct Location {
 // holding (x, y); inside a cell the element of the cell's slice moved to phi
 // (its vertices follow their C-edge curves, 2.62-2.97, exactly at phi).
 // Throws std::out_of_range when phi is outside the orientation window.
-Location locate(const ContactModel& model, const Topology& topo, const Rational& x,
-                const Rational& y, const Orientation& phi);
+ConfigurationLocation locate(const ContactModel& model, const Topology& topo, const Rational& x,
+                             const Rational& y, const Orientation& phi);
 
 // The states whose nominal realization meets the closed orientation range
 // [lo, hi] (lo <= hi in the order of phi in (-180, 180]): those with an

@@ -55,11 +55,11 @@ std::optional<Orientation> parse_orientation(std::string_view text) {
   if (text.size() >= 2 && text[0] == 't' && text[1] == '=') {
     std::string_view rest = text.substr(2);
     if (rest == "inf" || rest == "+inf" || rest == "-inf") return Orientation::infinity();
-    auto t = parse_rational(rest);
+    auto t = parse_input_number(rest);
     if (!t) return std::nullopt;
     return Orientation::from_t(*t);
   }
-  auto degrees = parse_rational(text);
+  auto degrees = parse_input_number(text);
   if (!degrees) return std::nullopt;
   return Orientation::from_degrees(*degrees);
 }

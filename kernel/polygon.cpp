@@ -1,5 +1,7 @@
 #include "kernel/polygon.h"
 
+#include "kernel/impl/interval.h"
+
 #include <algorithm>
 #include <vector>
 
@@ -59,10 +61,10 @@ bool closed_segments_intersect(const Point2& a, const Point2& b, const Point2& c
          on_closed_segment(b, c, d);
 }
 
-Location locate(const Point2& p, const Polygon& polygon) {
+PointInPolygon locate(const Point2& p, const Polygon& polygon) {
   const std::size_t n = polygon.size();
   for (std::size_t k = 0; k < n; ++k) {
-    if (on_closed_segment(p, polygon[k], vertex(polygon, k + 1))) return Location::Boundary;
+    if (on_closed_segment(p, polygon[k], vertex(polygon, k + 1))) return PointInPolygon::Boundary;
   }
   // Winding number (half-open crossing rule); p is on no edge, so every
   // orientation test below is non-zero where it matters.
@@ -76,34 +78,76 @@ Location locate(const Point2& p, const Polygon& polygon) {
       if (b.y <= p.y && orientation_sign(a, b, p) < 0) --winding;
     }
   }
-  return winding != 0 ? Location::Inside : Location::Outside;
+  return winding != 0 ? PointInPolygon::Inside : PointInPolygon::Outside;
 }
 
+namespace {
+
+// Do edges i < j of the polygon meet other than in the vertex that
+// consecutive edges share?
+bool edges_conflict(const Polygon& polygon, std::size_t i, std::size_t j) {
+  const std::size_t n = polygon.size();
+  const Point2& a = polygon[i];
+  const Point2& b = vertex(polygon, i + 1);
+  const Point2& c = polygon[j];
+  const Point2& d = vertex(polygon, j + 1);
+  if (j == i + 1) {
+    // Share b == c. Two non-degenerate segments with a common endpoint
+    // meet elsewhere only when collinear and pointing back.
+    return orientation_sign(a, b, d) == 0 && sgn(dot(a, b, c, d)) < 0;
+  }
+  if (i == 0 && j == n - 1) {
+    // Share a == d (edge n-1 ends where edge 0 starts).
+    return orientation_sign(c, d, b) == 0 && sgn(dot(c, d, a, b)) < 0;
+  }
+  return closed_segments_intersect(a, b, c, d);
+}
+
+struct EdgeBox {
+  double xlo, xhi, ylo, yhi;
+};
+
+}  // namespace
+
+// The edge pairs whose bounding boxes meet, by a sweep over x (boxes from
+// certified interval enclosures, so closed overlaps are conservative): each
+// is decided exactly by edges_conflict. O(n log n + k) for k such pairs,
+// instead of every pair (a 20 000-vertex polygon took minutes). The answer is
+// the conflicting pair (i, j) first in lexicographic order, as the plain
+// double loop over pairs found it.
 std::optional<EdgeConflict> find_self_intersection(const Polygon& polygon) {
   const std::size_t n = polygon.size();
   if (n < 3) return std::nullopt;
   for (std::size_t i = 0; i < n; ++i) {
     if (polygon[i] == vertex(polygon, i + 1)) return EdgeConflict{i, i};
   }
+  std::vector<EdgeBox> box(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Point2& a = polygon[i];
     const Point2& b = vertex(polygon, i + 1);
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const Point2& c = polygon[j];
-      const Point2& d = vertex(polygon, j + 1);
-      if (j == i + 1) {
-        // Share b == c. Two non-degenerate segments with a common endpoint
-        // meet elsewhere only when collinear and pointing back.
-        if (orientation_sign(a, b, d) == 0 && sgn(dot(a, b, c, d)) < 0) return EdgeConflict{i, j};
-      } else if (i == 0 && j == n - 1) {
-        // Share a == d (edge n-1 ends where edge 0 starts).
-        if (orientation_sign(c, d, b) == 0 && sgn(dot(c, d, a, b)) < 0) return EdgeConflict{i, j};
-      } else if (closed_segments_intersect(a, b, c, d)) {
-        return EdgeConflict{i, j};
-      }
-    }
+    const Interval ax = to_interval(a.x), ay = to_interval(a.y), bx = to_interval(b.x),
+                   by = to_interval(b.y);
+    box[i] = {std::min(ax.inf(), bx.inf()), std::max(ax.sup(), bx.sup()),
+              std::min(ay.inf(), by.inf()), std::max(ay.sup(), by.sup())};
   }
-  return std::nullopt;
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t p, std::size_t q) { return box[p].xlo < box[q].xlo; });
+  std::optional<EdgeConflict> first;
+  std::vector<std::size_t> active;
+  for (std::size_t e : order) {
+    const EdgeBox& be = box[e];
+    std::erase_if(active, [&](std::size_t a) { return box[a].xhi < be.xlo; });
+    for (std::size_t a : active) {
+      if (box[a].yhi < be.ylo || be.yhi < box[a].ylo) continue;
+      const std::size_t i = std::min(a, e), j = std::max(a, e);
+      if (first && std::pair{first->first, first->second} < std::pair{i, j}) continue;
+      if (edges_conflict(polygon, i, j)) first = EdgeConflict{i, j};
+    }
+    active.push_back(e);
+  }
+  return first;
 }
 
 bool is_simple(const Polygon& polygon, EdgeConflict* conflict) {
@@ -154,12 +198,12 @@ BoundaryVerdict classify_boundary(const Polygon& p, const Polygon& q) {
     const Point2& a = p[k];
     const Point2& b = vertex(p, k + 1);
     switch (locate(a, q)) {
-      case Location::Inside:
+      case PointInPolygon::Inside:
         return BoundaryVerdict::EntersInterior;
-      case Location::Outside:
+      case PointInPolygon::Outside:
         all_on_boundary = false;
         break;
-      case Location::Boundary:
+      case PointInPolygon::Boundary:
         break;
     }
     // Parameters in (0, 1) of the vertices of q on the open edge (a, b).
@@ -175,12 +219,12 @@ BoundaryVerdict classify_boundary(const Polygon& p, const Polygon& q) {
       const Rational t = (splits[s] + splits[s + 1]) / 2;
       const Point2 mid{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
       switch (locate(mid, q)) {
-        case Location::Inside:
+        case PointInPolygon::Inside:
           return BoundaryVerdict::EntersInterior;
-        case Location::Outside:
+        case PointInPolygon::Outside:
           all_on_boundary = false;
           break;
-        case Location::Boundary:
+        case PointInPolygon::Boundary:
           break;
       }
     }

@@ -34,12 +34,12 @@ bool closed_segments_intersect(const Point2& a, const Point2& b, const Point2& c
 // exactly one point that is interior to both segments.
 bool segments_cross_properly(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 
-enum class Location { Inside, Boundary, Outside };
+enum class PointInPolygon { Inside, Boundary, Outside };
 
 // Where p lies with respect to the closed region bounded by `polygon`: on an
 // edge or vertex (Boundary), else by the winding number (non-zero: Inside).
 // Works for any simple polygon, convex or not, of either orientation.
-Location locate(const Point2& p, const Polygon& polygon);
+PointInPolygon locate(const Point2& p, const Polygon& polygon);
 
 // Two edges (by index; edge k runs from vertex k to vertex k+1 mod n) that
 // meet where they must not. first <= second; first == second names a

@@ -1,5 +1,6 @@
 #include "kernel/rational.h"
 
+#include <algorithm>
 #include <cctype>
 #include <string>
 
@@ -7,8 +8,10 @@ namespace fineplan {
 namespace {
 
 // Reads an unsigned decimal `D*[.D*]([eE][+-]?D+)?` with at least one digit in
-// the mantissa; on success returns the value exactly.
-std::optional<Rational> parse_unsigned_decimal(std::string_view s) {
+// the mantissa; on success returns the value exactly. With a digit limit, a
+// value whose numerator or denominator would have more digits is refused
+// (*too_large set) before any GMP arithmetic.
+std::optional<Rational> parse_unsigned_decimal(std::string_view s, long limit, bool* too_large) {
   std::size_t i = 0;
   std::string digits;
   long fraction_digits = 0;
@@ -27,6 +30,7 @@ std::optional<Rational> parse_unsigned_decimal(std::string_view s) {
   }
   if (!any_digit) return std::nullopt;
   long exponent = 0;
+  bool huge_exponent = false;
   if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
     ++i;
     bool negative = false;
@@ -34,14 +38,29 @@ std::optional<Rational> parse_unsigned_decimal(std::string_view s) {
     if (i == s.size()) return std::nullopt;
     long e = 0;
     while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
-      if (e > 100000) return std::nullopt;  // absurd exponents are refused, not computed
       e = e * 10 + (s[i++] - '0');
+      if (e > 100000000) {  // read on, but never compute 10^e
+        huge_exponent = true;
+        e = 100000000;
+      }
     }
     exponent = negative ? -e : e;
   }
   if (i != s.size()) return std::nullopt;
-  Integer mantissa(digits, 10);
-  long shift = exponent - fraction_digits;
+  const std::size_t first = digits.find_first_not_of('0');
+  const long significant =
+      first == std::string::npos ? 0 : static_cast<long>(digits.size() - first);
+  const long shift = exponent - fraction_digits;
+  if (significant > 0) {
+    // Digits of the numerator (shift >= 0) or of the denominator (shift < 0).
+    const long size = shift >= 0 ? significant + shift : std::max(significant, 1 - shift);
+    if (huge_exponent || (limit > 0 && size > limit)) {
+      if (too_large) *too_large = true;
+      return std::nullopt;
+    }
+  }
+  if (significant == 0) return Rational(0);
+  Integer mantissa(digits.substr(first), 10);
   Integer power;
   mpz_ui_pow_ui(power.get_mpz_t(), 10, static_cast<unsigned long>(shift < 0 ? -shift : shift));
   Rational value = shift < 0 ? Rational(mantissa, power) : Rational(mantissa * power);
@@ -49,18 +68,16 @@ std::optional<Rational> parse_unsigned_decimal(std::string_view s) {
   return value;
 }
 
-std::optional<Rational> parse_unsigned(std::string_view s) {
+std::optional<Rational> parse_unsigned(std::string_view s, long limit, bool* too_large) {
   auto slash = s.find('/');
-  if (slash == std::string_view::npos) return parse_unsigned_decimal(s);
-  auto num = parse_unsigned_decimal(s.substr(0, slash));
-  auto den = parse_unsigned_decimal(s.substr(slash + 1));
+  if (slash == std::string_view::npos) return parse_unsigned_decimal(s, limit, too_large);
+  auto num = parse_unsigned_decimal(s.substr(0, slash), limit, too_large);
+  auto den = parse_unsigned_decimal(s.substr(slash + 1), limit, too_large);
   if (!num || !den || *den == 0) return std::nullopt;
   return Rational(*num / *den);
 }
 
-}  // namespace
-
-std::optional<Rational> parse_rational(std::string_view text) {
+std::optional<Rational> parse_signed(std::string_view text, long limit, bool* too_large) {
   while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front())))
     text.remove_prefix(1);
   while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
@@ -71,10 +88,21 @@ std::optional<Rational> parse_rational(std::string_view text) {
     negative = text.front() == '-';
     text.remove_prefix(1);
   }
-  auto value = parse_unsigned(text);
+  auto value = parse_unsigned(text, limit, too_large);
   if (!value) return std::nullopt;
   if (negative) *value = -*value;
   return value;
+}
+
+}  // namespace
+
+std::optional<Rational> parse_rational(std::string_view text) {
+  return parse_signed(text, 0, nullptr);
+}
+
+std::optional<Rational> parse_input_number(std::string_view text, bool* too_large) {
+  if (too_large) *too_large = false;
+  return parse_signed(text, kMaxInputDigits, too_large);
 }
 
 std::string to_string(const Rational& q) {

@@ -21,6 +21,15 @@ using Rational = mpq_class;
 // denominator is not a number.
 std::optional<Rational> parse_rational(std::string_view text);
 
+// The numbers a task file or the command line may write: a numerator and a
+// denominator of at most this many decimal digits each (the default task
+// scaled by 10^310 has 312). Larger ones would cost minutes of GMP work in
+// the degree-6 event polynomials; they are refused instead.
+inline constexpr long kMaxInputDigits = 2000;
+// parse_rational with that limit: nullopt for a number that is too large
+// (*too_large set, before any big-number arithmetic) or not a number.
+std::optional<Rational> parse_input_number(std::string_view text, bool* too_large = nullptr);
+
 // `"P/Q"` or `"P"` in lowest terms (INTERFACE §3).
 std::string to_string(const Rational& q);
 

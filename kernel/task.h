@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -101,6 +102,9 @@ struct Task {
 // Reads and validates a task file: every refusal of INTERFACE §1 except the
 // one that needs contact geometry (a start configuration that is not free),
 // which cspace/validate.h adds. Throws TaskError.
+// The largest task file load_task reads (16 MiB): larger ones are refused
+// before they are parsed.
+inline constexpr std::uintmax_t kMaxTaskFileBytes = 16u << 20;
 Task load_task(const std::string& path);
 Task parse_task(const std::string& text, const std::string& file_name);
 

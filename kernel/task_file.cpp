@@ -231,7 +231,15 @@ std::vector<YAML::Node> Parser::list(const YAML::Node& node, const std::string& 
 Rational Parser::number(const YAML::Node& node, const std::string& key) const {
   if (!node.IsScalar())
     fail(at(node), key, "expected a number, found " + describe(node), kNumberFix);
-  auto value = parse_rational(node.Scalar());
+  bool too_large = false;
+  auto value = parse_input_number(node.Scalar(), &too_large);
+  if (too_large) {
+    fail(at(node), key,
+         in_quotes(node.Scalar()) + " has more than " + std::to_string(kMaxInputDigits) +
+             " digits in its numerator or denominator",
+         "fineplan reads numbers of up to " + std::to_string(kMaxInputDigits) +
+             " digits; scale the task to smaller numbers");
+  }
   if (!value) fail(at(node), key, in_quotes(node.Scalar()) + " is not a number", kNumberFix);
   return *value;
 }
@@ -250,8 +258,19 @@ Orientation Parser::orientation(const YAML::Node& node, const std::string& key) 
     fail(at(node), key, "expected an orientation, found " + describe(node), kOrientationFix);
   }
   auto value = parse_orientation(node.Scalar());
-  if (!value)
+  if (!value) {
+    std::string_view text = node.Scalar();
+    if (text.substr(0, 2) == "t=") text.remove_prefix(2);
+    bool too_large = false;
+    parse_input_number(text, &too_large);
+    if (too_large) {
+      fail(at(node), key,
+           in_quotes(node.Scalar()) + " has more than " + std::to_string(kMaxInputDigits) +
+               " digits in its numerator or denominator",
+           "fineplan reads numbers of up to " + std::to_string(kMaxInputDigits) + " digits");
+    }
     fail(at(node), key, in_quotes(node.Scalar()) + " is not an orientation", kOrientationFix);
+  }
   return *value;
 }
 
@@ -675,6 +694,16 @@ Task load_task(const std::string& path) {
   if (!in) {
     throw TaskError(path, {}, "", std::string("cannot read the task file: ") + std::strerror(errno),
                     "check the path and the permissions");
+  }
+  // A task of fineplan's scale is kilobytes (a 20 000-vertex polygon is about
+  // 1 MB); tens of megabytes cost minutes and gigabytes in the YAML parser
+  // before any check could refuse them, so the size is checked first.
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxTaskFileBytes) {
+    throw TaskError(path, {}, "",
+                    "the task file has " + std::to_string(size) + " bytes, more than the " +
+                        std::to_string(kMaxTaskFileBytes) + " fineplan reads",
+                    "split or simplify the task (task files are at most 16 MiB)");
   }
   std::ostringstream text;
   text << in.rdbuf();

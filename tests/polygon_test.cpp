@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -90,15 +91,16 @@ TEST(PolygonPredicates, SegmentIntersection) {
 
 TEST(PolygonPredicates, LocateConvexAndNonConvex) {
   const Polygon l = l_shape();
-  EXPECT_EQ(locate(P(Rational(1, 2), Rational(1, 2)), l), Location::Inside);
-  EXPECT_EQ(locate(P(Rational(3, 2), Rational(3, 2)), l), Location::Outside);  // the notch
-  EXPECT_EQ(locate(P(1, 1), l), Location::Boundary);                           // reflex vertex
-  EXPECT_EQ(locate(P(Rational(3, 2), 1), l), Location::Boundary);              // notch edge
-  EXPECT_EQ(locate(P(0, 2), l), Location::Boundary);                           // vertex
-  EXPECT_EQ(locate(P(3, 1), l), Location::Outside);  // ray through a vertex
-  EXPECT_EQ(locate(P(-1, 1), l), Location::Outside);
-  EXPECT_EQ(locate(P(Rational(1, 2), 1), l), Location::Inside);  // level with the reflex vertex
-  EXPECT_EQ(locate(P(Rational(1, 2), 1), reversed(l)), Location::Inside);
+  EXPECT_EQ(locate(P(Rational(1, 2), Rational(1, 2)), l), PointInPolygon::Inside);
+  EXPECT_EQ(locate(P(Rational(3, 2), Rational(3, 2)), l), PointInPolygon::Outside);  // the notch
+  EXPECT_EQ(locate(P(1, 1), l), PointInPolygon::Boundary);               // reflex vertex
+  EXPECT_EQ(locate(P(Rational(3, 2), 1), l), PointInPolygon::Boundary);  // notch edge
+  EXPECT_EQ(locate(P(0, 2), l), PointInPolygon::Boundary);               // vertex
+  EXPECT_EQ(locate(P(3, 1), l), PointInPolygon::Outside);                // ray through a vertex
+  EXPECT_EQ(locate(P(-1, 1), l), PointInPolygon::Outside);
+  EXPECT_EQ(locate(P(Rational(1, 2), 1), l),
+            PointInPolygon::Inside);  // level with the reflex vertex
+  EXPECT_EQ(locate(P(Rational(1, 2), 1), reversed(l)), PointInPolygon::Inside);
 }
 
 // ---------------------------------------------------------------------------
@@ -438,15 +440,79 @@ TEST(LocateOracle, RandomizedCrossCheck) {
           inside_some = true;
         }
       }
-      const Location loc = locate(x, p);
+      const PointInPolygon loc = locate(x, p);
       if (inside_some) {
-        EXPECT_EQ(loc, Location::Inside);
+        EXPECT_EQ(loc, PointInPolygon::Inside);
       }
       if (!on_some_closed) {
-        EXPECT_EQ(loc, Location::Outside);
+        EXPECT_EQ(loc, PointInPolygon::Outside);
       }
     }
   }
+}
+
+// The sweep of find_self_intersection against every pair, on random vertex
+// lists of a small grid (many are not simple: crossings, touchings, folds,
+// collinear overlaps): the same first conflict in lexicographic order.
+std::optional<EdgeConflict> every_pair_conflict(const Polygon& p) {
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i)
+    if (p[i] == p[(i + 1) % n]) return EdgeConflict{i, i};
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const Point2 &a = p[i], &b = p[(i + 1) % n], &c = p[j], &d = p[(j + 1) % n];
+      bool meet = false;
+      if (j == i + 1) {
+        meet = orientation_sign(a, b, d) == 0 && on_closed_segment(d, a, b);
+        meet = meet || (orientation_sign(a, b, d) == 0 && on_closed_segment(a, c, d));
+      } else if (i == 0 && j == n - 1) {
+        meet = orientation_sign(c, d, b) == 0 &&
+               (on_closed_segment(b, c, d) || on_closed_segment(c, a, b));
+      } else {
+        meet = closed_segments_intersect(a, b, c, d);
+      }
+      if (meet) return EdgeConflict{i, j};
+    }
+  return std::nullopt;
+}
+
+TEST(SelfIntersection, SweepFindsTheFirstConflictOfEveryPair) {
+  std::mt19937 rng(20261218u);
+  std::uniform_int_distribution<int> count(3, 9), coord(0, 4);
+  int simple = 0, conflicts = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    Polygon p;
+    const int k = count(rng);
+    for (int v = 0; v < k; ++v) p.push_back(P(coord(rng), coord(rng)));
+    const auto want = every_pair_conflict(p), got = find_self_intersection(p);
+    ASSERT_EQ(want.has_value(), got.has_value()) << trial;
+    if (want) {
+      EXPECT_EQ(want->first, got->first) << trial;
+      EXPECT_EQ(want->second, got->second) << trial;
+      ++conflicts;
+    } else {
+      ++simple;
+    }
+  }
+  EXPECT_GT(simple, 200);
+  EXPECT_GT(conflicts, 5000);
+}
+
+// A simple polygon of 20 000 vertices (a regular polygon on rational points
+// of the unit circle, scaled) is accepted; every pair would be 2e8 tests.
+TEST(SelfIntersection, LargeSimplePolygonIsAccepted) {
+  Polygon p;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    // t = tan(theta / 2) increasing through (-inf, inf): distinct rational
+    // points (1 - t^2, 2t) / (1 + t^2) counter-clockwise around the circle.
+    const Rational t(2 * k - n + 1, 2 * 64);
+    p.push_back(
+        P(Rational((1 - t * t) / (1 + t * t)) * 1000, Rational(2 * t / (1 + t * t)) * 1000));
+  }
+  EXPECT_TRUE(is_simple(p));
+  std::swap(p[10], p[12]);  // a crossing
+  EXPECT_FALSE(is_simple(p));
 }
 
 }  // namespace

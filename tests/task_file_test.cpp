@@ -3,6 +3,7 @@
 // tests/data/refusals/, each starting with `# expect: LINE:COLUMN KEY`,
 // replayed by one parameterized test per file.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -386,4 +387,46 @@ TEST(TaskFile, MessageFormat) {
 }
 
 }  // namespace
+
+// A task file above kMaxTaskFileBytes is refused before it is parsed (a 50 MB
+// file took 109 s and 6.3 GB in the YAML parser before its refusal).
+TEST(TaskFile, OversizedFileIsRefusedBeforeParsing) {
+  const std::filesystem::path p =
+      std::filesystem::temp_directory_path() / ("fineplan_big_" + std::to_string(::getpid()));
+  {
+    std::ofstream out(p, std::ios::binary);
+    out << "format: 1\n# ";
+    const std::string line(1023, 'x');
+    for (std::uintmax_t k = 0; k <= kMaxTaskFileBytes / 1024; ++k) out << line << "\n";
+  }
+  try {
+    load_task(p.string());
+    FAIL() << "accepted";
+  } catch (const TaskError& e) {
+    EXPECT_NE(std::string(e.what()).find("bytes, more than"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(p);
+}
+
+// Numbers beyond kMaxInputDigits are refused without computing them.
+TEST(TaskFile, NumbersOfAbsurdSizeAreRefused) {
+  bool too_large = false;
+  EXPECT_FALSE(parse_input_number("1e10000", &too_large));
+  EXPECT_TRUE(too_large);
+  EXPECT_FALSE(parse_input_number("1e-99999999999999999999", &too_large));
+  EXPECT_TRUE(too_large);
+  EXPECT_FALSE(parse_input_number("1/" + std::string(2001, '7'), &too_large));
+  EXPECT_TRUE(too_large);
+  EXPECT_TRUE(parse_input_number("1e1999", &too_large));
+  EXPECT_FALSE(too_large);
+  EXPECT_TRUE(parse_input_number("0.000" + std::string(1990, '0') + "1", &too_large));
+  EXPECT_FALSE(too_large);
+  EXPECT_FALSE(parse_input_number("12x", &too_large));
+  EXPECT_FALSE(too_large);
+  // Leading zeros do not count; the value is exact.
+  EXPECT_EQ(*parse_input_number(std::string(5000, '0') + "42"), Rational(42));
+  // parse_rational itself has no limit (it reads fineplan's own output).
+  EXPECT_TRUE(parse_rational("1e2500"));
+}
+
 }  // namespace fineplan

@@ -126,7 +126,7 @@ void LocateAgreesWithClassify(const Fixture& fixture) {
   std::map<int, int> dims;
   auto check = [&](const Rational& x, const Rational& y, const Probe& p, int expect_dim) {
     ++total;
-    Location loc = locate(model, topo, x, y, p.phi);
+    ConfigurationLocation loc = locate(model, topo, x, y, p.phi);
     Classification cl = classify<ExactPolicy>(model, x, y, p.phi);
     const std::string where =
         "at (" + to_string(x) + ", " + to_string(y) + ", t = " + p.phi.t_string() + ")";

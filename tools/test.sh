@@ -1,13 +1,33 @@
 #!/usr/bin/env bash
 # Every test: the release build's suites, then the same suites under
-# AddressSanitizer and UndefinedBehaviorSanitizer, then the format check.
+# AddressSanitizer and UndefinedBehaviorSanitizer (on the smaller fixtures),
+# then the format, tidy and layering checks. Prints each stage's time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tools/deps.sh --dev
-cmake --preset release >/dev/null
-cmake --build --preset release -j"$(nproc)"
-ctest --preset release -j"$(nproc)"
-cmake --preset debug >/dev/null
-cmake --build --preset debug -j"$(nproc)"
-ctest --preset debug -j"$(nproc)"
-tools/check-format.sh
+# ccache keyed on paths relative to the checkout, so another clone (CI's)
+# reuses the objects of this one.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
+summary=()
+stage() {
+  local name=$1 t0 t1
+  shift
+  t0=$(date +%s)
+  echo "== fineplan test stage: $name"
+  "$@"
+  t1=$(date +%s)
+  summary+=("$(printf '%-28s %5d s' "$name" $((t1 - t0)))")
+  echo "== fineplan test stage: $name done in $((t1 - t0)) s"
+}
+configure_build() {
+  cmake --preset "$1" >/dev/null
+  cmake --build --preset "$1" -j"$(nproc)"
+}
+stage "dependencies" tools/deps.sh --dev
+stage "layering" tools/check-layers.sh
+stage "release build" configure_build release
+stage "release tests" ctest --preset release -j"$(nproc)"
+stage "sanitizer build" configure_build debug
+stage "sanitizer tests" ctest --preset debug -j"$(nproc)"
+stage "format and tidy" tools/check-format.sh
+echo "== fineplan test stages:"
+printf '   %s\n' "${summary[@]}"
