@@ -97,7 +97,9 @@ std::optional<Rational> parse_signed(std::string_view text, long limit, bool* to
 }  // namespace
 
 std::optional<Rational> parse_rational(std::string_view text) {
-  return parse_signed(text, 0, nullptr);
+  // No input limit, but no absurd computation either (10^(10^7) would take
+  // seconds): at most 100 000 digits.
+  return parse_signed(text, 100000, nullptr);
 }
 
 std::optional<Rational> parse_input_number(std::string_view text, bool* too_large) {

@@ -18,7 +18,8 @@ using Rational = mpq_class;
 
 // Parses `-12`, `12.5`, `+.5`, `1/3`, `-7/3`, `1.5e-3`, `2E4` exactly.
 // Returns nullopt (never throws) when the text is not such a number; a zero
-// denominator is not a number.
+// denominator is not a number; nor is a numerator or denominator of more than
+// 100 000 digits (never computed).
 std::optional<Rational> parse_rational(std::string_view text);
 
 // The numbers a task file or the command line may write: a numerator and a
