@@ -13,6 +13,10 @@ option(FINEPLAN_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FINEPLAN_BUILD_BENCH "Build the Google Benchmark programs" ON)
 set(FINEPLAN_ARITHMETIC "exact" CACHE STRING "Arithmetic policy of the `fineplan` binary: exact or float")
 set_property(CACHE FINEPLAN_ARITHMETIC PROPERTY STRINGS exact float)
+# libFuzzer harnesses (fuzz/, docs/fuzzing.md): clang only, every library
+# instrumented for coverage and built with ASan and UBSan. tools/fuzz.sh
+# configures this in build/fuzz; the default gcc builds never turn it on.
+option(FINEPLAN_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -34,6 +38,19 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 if(FINEPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(FINEPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FINEPLAN_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # fuzzer-no-link: coverage instrumentation in the libraries; only the
+  # harnesses link libFuzzer's main (fuzz/CMakeLists.txt).
+  # -frounding-math: CGAL's Interval_nt and kernel/filter.h compute under
+  # rounding toward +inf, which clang must not constant-fold away (CGAL's
+  # config adds the flag for gcc only).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -frounding-math)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -58,4 +75,7 @@ if(FINEPLAN_BUILD_TESTS)
 endif()
 if(FINEPLAN_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(FINEPLAN_FUZZ)
+  add_subdirectory(fuzz)
 endif()

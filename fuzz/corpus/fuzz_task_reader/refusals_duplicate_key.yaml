@@ -1,0 +1,11 @@
+# expect: 11:1 friction
+# a key given twice
+format: 1
+static:
+  - name: table
+    vertices: [[0, 0], [100, 0], [100, 10], [0, 10]]
+moving:
+  name: block
+  vertices: [[-5, -5], [5, -5], [5, 5], [-5, 5]]
+friction: 0.3
+friction: 0.4

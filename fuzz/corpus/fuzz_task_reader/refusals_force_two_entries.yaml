@@ -1,0 +1,11 @@
+# expect: 11:10 uncertainty.force
+# force needs 3 entries
+format: 1
+static:
+  - name: table
+    vertices: [[0, 0], [100, 0], [100, 10], [0, 10]]
+moving:
+  name: block
+  vertices: [[-5, -5], [5, -5], [5, 5], [-5, 5]]
+uncertainty:
+  force: [0.1, 0.1]

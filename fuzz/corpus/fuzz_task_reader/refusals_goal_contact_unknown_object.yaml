@@ -1,0 +1,10 @@
+# expect: 10:19 goal.contacts[0]
+# a misspelt object
+format: 1
+static:
+  - name: table
+    vertices: [[0, 0], [100, 0], [100, 10], [0, 10]]
+moving:
+  name: block
+  vertices: [[-5, -5], [5, -5], [5, 5], [-5, 5]]
+goal: {contacts: [v0/tabel.e2]}

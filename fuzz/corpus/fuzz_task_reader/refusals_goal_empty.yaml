@@ -1,0 +1,10 @@
+# expect: 10:7 goal
+# an empty goal
+format: 1
+static:
+  - name: table
+    vertices: [[0, 0], [100, 0], [100, 10], [0, 10]]
+moving:
+  name: block
+  vertices: [[-5, -5], [5, -5], [5, 5], [-5, 5]]
+goal: {}

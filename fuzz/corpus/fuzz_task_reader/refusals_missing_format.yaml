@@ -1,0 +1,8 @@
+# expect: 3:1 format
+# no format
+static:
+  - name: table
+    vertices: [[0, 0], [100, 0], [100, 10], [0, 10]]
+moving:
+  name: block
+  vertices: [[-5, -5], [5, -5], [5, 5], [-5, 5]]

@@ -1,0 +1,10 @@
+# expect: 10:11 friction
+# mu < 0
+format: 1
+static:
+  - name: table
+    vertices: [[0, 0], [100, 0], [100, 10], [0, 10]]
+moving:
+  name: block
+  vertices: [[-5, -5], [5, -5], [5, 5], [-5, 5]]
+friction: -0.25

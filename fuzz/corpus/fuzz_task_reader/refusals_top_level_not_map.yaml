@@ -1,0 +1,3 @@
+# expect: 3:1 (top level)
+# the top level is a list
+- format: 1

@@ -1,0 +1,10 @@
+# expect: 11:1 yaml
+# invalid YAML: an unclosed flow sequence
+format: 1
+static:
+  - name: table
+    vertices: [[0, 0], [100, 0], [100, 10], [0, 10]]
+moving:
+  name: block
+  vertices: [[-5, -5], [5, -5], [5, 5], [-5, 5]]
+friction: [0.3
