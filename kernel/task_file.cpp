@@ -4,6 +4,7 @@
 // parse_orientation, never through double. Every refusal is a TaskError that
 // names the file, the 1-based line and column, the key path (e.g.
 // `static[0].vertices`, `uncertainty.moving_shape`) and what to change.
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -128,6 +129,46 @@ struct Sourced {
   Rational value;
   std::string key;
   SourceLocation where;
+};
+
+// Where each document of a YAML stream starts (its root node's mark), without
+// building the documents. Used instead of YAML::LoadAll, which in yaml-cpp 0.7
+// loops forever, allocating a null document per turn, on a token that no rule
+// consumes, e.g. a lone `,` (jbeder/yaml-cpp#1040, fixed upstream by #1319
+// after 0.8): each such document starts where the previous one did.
+class DocumentRoots : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> roots;
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    roots.push_back(mark);
+    pending_ = true;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  // The document's first node is its root: its mark replaces the document's.
+  void node(const YAML::Mark& mark) {
+    if (pending_) roots.back() = mark;
+    pending_ = false;
+  }
+  bool pending_ = false;
 };
 
 class Parser {
@@ -570,23 +611,37 @@ void Parser::parse_goal(const YAML::Node& node, Task& task) const {
 }
 
 Task Parser::run(const std::string& text) {
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
+  DocumentRoots documents;
   try {
-    documents = YAML::LoadAll(text);
+    // Three documents at most: two are refused below, and a third tells a
+    // stuck token (its document starts where the second did) from a second
+    // document.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    while (documents.roots.size() < 3 && parser.HandleNextDocument(documents)) {
+      const std::vector<YAML::Mark>& r = documents.roots;
+      if (r.size() >= 2 && r[r.size() - 1].pos == r[r.size() - 2].pos) {
+        fail({r.back().line + 1, r.back().column + 1}, "yaml",
+             "invalid YAML: a token that belongs to no node here (e.g. a `,` outside [...])",
+             "correct the syntax at this position");
+      }
+    }
+    if (documents.roots.size() == 1) root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     SourceLocation where{1, 1};
     if (e.mark.line >= 0) where = {e.mark.line + 1, e.mark.column + 1};
     fail(where, "yaml", "invalid YAML: " + e.msg, "correct the syntax at this position");
   }
-  if (documents.size() > 1) {
-    fail(at(documents[1]), "yaml", "the file holds more than one YAML document",
+  if (documents.roots.size() > 1) {
+    const YAML::Mark& second = documents.roots[1];
+    fail({second.line + 1, second.column + 1}, "yaml", "the file holds more than one YAML document",
          "keep a single document (remove the `---` separator)");
   }
-  if (documents.empty() || documents[0].IsNull()) {
+  if (documents.roots.empty() || root.IsNull()) {
     fail({1, 1}, "format", "the task file is empty",
          "start it with `format: 1` and give `static` and `moving`");
   }
-  const YAML::Node root = documents[0];
   const MapView view = map(root, "",
                            {"format", "static", "moving", "orientation_window", "friction", "rho",
                             "uncertainty", "start", "goal"},
