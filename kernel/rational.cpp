@@ -34,8 +34,10 @@ std::optional<Rational> parse_unsigned_decimal(std::string_view s) {
     if (i == s.size()) return std::nullopt;
     long e = 0;
     while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
-      if (e > 100000) return std::nullopt;  // absurd exponents are refused, not computed
       e = e * 10 + (s[i++] - '0');
+      // Absurd exponents are refused, not computed; tested after the digit
+      // (e <= 100000 before it, so e * 10 + 9 cannot overflow a long).
+      if (e > 100000) return std::nullopt;
     }
     exponent = negative ? -e : e;
   }

@@ -154,6 +154,16 @@ TEST(DegreesTest, DecimalSpecialValues) {
   EXPECT_EQ(Orientation::from_t(Rational(-1)).degrees_decimal(), "-90");
 }
 
+// Exponents beyond 1e100000 are refused, not computed (one digit more used to
+// pass the cap).
+TEST(DegreesTest, ExponentCap) {
+  EXPECT_TRUE(parse_rational("1e100000"));
+  EXPECT_TRUE(parse_rational("1e-100000"));
+  EXPECT_FALSE(parse_rational("1e100001"));
+  EXPECT_FALSE(parse_rational("1e0180001"));
+  EXPECT_FALSE(parse_orientation("t=1001.e0180001"));
+}
+
 TEST(DegreesTest, DecimalKnownDigits) {
   // 2 atan(1/2) = 53.130102354155978703144387440906589342408428599290... deg
   std::string a = Orientation::from_t(Rational(1, 2)).degrees_decimal(40);
