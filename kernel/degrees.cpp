@@ -40,6 +40,19 @@ std::string Orientation::degrees_decimal(int digits) const {
   // rational angle in degrees has a rational tangent only when it is 0 or
   // +-1 at phi/2), so its decimal never terminates and a narrow enough
   // enclosure decides its digits (common_decimal).
+  // Far from 0, phi = +-(180 - 2 atan(x)) deg with x = 1/|t|, and
+  // 57 x <= 2 atan(x) deg <= 115 x for 0 < x <= 1 (2 * 180 / pi = 114.59...).
+  // Decided here when that is narrow enough: MPFR would need about log2|t|
+  // bits to round atan2 so close to 180 (seconds for |t| ~ 1e10000, minutes
+  // beyond; docs/fuzzing.md).
+  Integer big;
+  mpz_ui_pow_ui(big.get_mpz_t(), 10, static_cast<unsigned long>(std::max(digits, 1)) + 8);
+  if (abs(u_) > w_ * big) {
+    const Rational x(w_, Integer(abs(u_)));
+    const Rational lo = 180 - 115 * x, hi = 180 - 57 * x;
+    const auto s = sgn(u_) > 0 ? common_decimal(lo, hi, digits) : common_decimal(-hi, -lo, digits);
+    if (s) return *s;
+  }
   Rational magnitude = std::min(Rational(abs(t())), Rational(1));
   Rational slack = magnitude * pow10_inverse(std::max(digits, 1) + 6);
   for (;;) {

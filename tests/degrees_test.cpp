@@ -154,6 +154,16 @@ TEST(DegreesTest, DecimalSpecialValues) {
   EXPECT_EQ(Orientation::from_t(Rational(-1)).degrees_decimal(), "-90");
 }
 
+// Found by fuzz_cli_numbers (docs/fuzzing.md): a huge |t| took MPFR seconds
+// to minutes (about log2|t| bits to round atan2 next to 180).
+TEST(DegreesTest, DecimalOfHugeT) {
+  const Rational huge = *parse_rational("1e100000");
+  EXPECT_EQ(Orientation::from_t(huge).degrees_decimal(), "179.9999999999999999999999999999999");
+  EXPECT_EQ(Orientation::from_t(-huge).degrees_decimal(), "-179.9999999999999999999999999999999");
+  EXPECT_EQ(Orientation::from_t(Rational(7) / pow10_inv(41)).degrees_decimal(),
+            Orientation::from_t(Rational(7) / pow10_inv(39)).degrees_decimal());
+}
+
 // Exponents beyond 1e100000 are refused, not computed (one digit more used to
 // pass the cap).
 TEST(DegreesTest, ExponentCap) {
