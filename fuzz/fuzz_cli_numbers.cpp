@@ -7,7 +7,8 @@
 //     toward zero) and within a relative 1e-31 of q (32 correct digits);
 //   * parse_orientation("t=" + o.t_string()) == o;
 //   * degrees go to t = tan(phi/2) on the right quarter of the circle (sign of
-//     t = sign of phi reduced into (-180, 180], |t| <= 1 iff |phi| <= 90).
+//     t = sign of phi reduced into (-180, 180] unless |phi| < 1e-27 where t
+//     may be 0, |t| <= 1 iff |phi| <= 90).
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -36,6 +37,15 @@ Rational reduce(const Rational& phi) {
   Rational r = phi - Rational(f * 360);  // in [-180, 180)
   if (r == -180) r = 180;
   return r;
+}
+
+Rational p27() {
+  static const Rational p = [] {
+    Integer q;
+    mpz_ui_pow_ui(q.get_mpz_t(), 10, 27);
+    return Rational(q);
+  }();
+  return p;
 }
 
 void check_rational(const Rational& q, std::string_view input) {
@@ -75,7 +85,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if ((r == 180) != o->is_infinite()) fail("t = inf iff phi = 180 (mod 360)", text);
       if (!o->is_infinite()) {
         const Rational t = o->t();
-        if (sgn(t) != sgn(r)) fail("sign of t differs from the sign of phi", text);
+        // t = 0 is the simplest rational within 1e-30 of tan(phi/2) for
+        // |phi| up to about 1.15e-28 degrees, so only angles below 1e-27 may
+        // lose their sign.
+        if (sgn(t) != sgn(r) && !(t == 0 && abs(r) * p27() < 1))
+          fail("sign of t differs from the sign of phi", text);
         if (abs(r) < 90 && abs(t) > 1) fail("|phi| < 90 but |t| > 1", text);
         if (abs(r) > 90 && abs(t) < 1) fail("|phi| > 90 but |t| < 1", text);
       }

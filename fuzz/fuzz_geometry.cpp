@@ -12,6 +12,7 @@
 // stays well under a second.
 #include <fuzzer/FuzzedDataProvider.h>
 
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -35,6 +36,14 @@ using namespace fineplan;
 // under the sanitizers.
 constexpr std::size_t kMaxContactsForTopology = 24;
 constexpr std::size_t kMaxSliceChecks = 8;
+
+// FUZZ_GEOMETRY_TRACE=1 prints each valid task's size and stage times (to
+// tune the caps above).
+const bool kTrace = std::getenv("FUZZ_GEOMETRY_TRACE") != nullptr;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 [[noreturn]] void fail(const std::string& what, const std::string& yaml) {
   std::fprintf(stderr, "property failed: %s\ntask:\n%s\n", what.c_str(), yaml.c_str());
@@ -138,6 +147,7 @@ void run(FuzzedDataProvider& in) {
     return;  // not a valid task: skipped
   }
 
+  const auto t0 = std::chrono::steady_clock::now();
   const Classification c = classify<ExactPolicy>(*model, x, y, *phi);
 
   const Slice<ExactPolicy> slice = compute_slice<ExactPolicy>(*model, *phi);
@@ -150,8 +160,17 @@ void run(FuzzedDataProvider& in) {
                 "slice edge midpoint", yaml);
   }
 
-  if (model->contacts().size() > kMaxContactsForTopology) return;
+  const double slice_seconds = seconds_since(t0);
+  const bool skip = model->contacts().size() > kMaxContactsForTopology;
+  if (kTrace)
+    std::fprintf(stderr, "trace: %zu contacts, classify+slice %.3f s%s\n", model->contacts().size(),
+                 slice_seconds, skip ? ", topology skipped" : "");
+  if (skip) return;
+  const auto t1 = std::chrono::steady_clock::now();
   const Topology topo = topology(*model);
+  if (kTrace)
+    std::fprintf(stderr, "trace: topology %.3f s, %zu cells, %zu states\n", seconds_since(t1),
+                 topo.sweep.cells.size(), topo.states.states.size());
   const auto& window = *model->task().orientation_window;
   if (*phi < window[0] || window[1] < *phi) return;
   const Location loc = locate(*model, topo, x, y, *phi);
