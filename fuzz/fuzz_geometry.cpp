@@ -63,12 +63,13 @@ std::string number(long num, long den) {
 }
 
 // "[[x, y], ...]", or nullopt when fewer than three directions are chosen.
-std::optional<std::string> polygon(FuzzedDataProvider& in, int cx, int cy, int max_radius) {
+std::optional<std::string> polygon(FuzzedDataProvider& in, int cx, int cy, int max_radius,
+                                   int max_vertices) {
   const auto mask = in.ConsumeIntegral<std::uint16_t>();
   const long den = in.ConsumeIntegralInRange(1, 3);
   std::string out = "[";
   int n = 0;
-  for (int d = 0; d < 16 && n < 5; ++d) {
+  for (int d = 0; d < 16 && n < max_vertices; ++d) {
     if (!(mask & (1u << d))) continue;
     const int r = in.ConsumeIntegralInRange(1, max_radius);
     out += (n ? ", [" : "[") + number(cx * den + r * kDirs[d][0], den) + ", " +
@@ -110,15 +111,19 @@ void check_point(const ContactModel& model, const Rational& x, const Rational& y
 
 void run(FuzzedDataProvider& in) {
   std::string yaml = "format: 1\nstatic:\n";
-  const int statics = in.ConsumeBool() ? 2 : 1;
+  // Half the inputs are small enough for the topology (one static polygon of
+  // at most 4 vertices, a moving triangle: at most 24 basic contacts); left to
+  // chance, only about one valid task in twenty would be.
+  const bool small = in.ConsumeBool();
+  const int statics = !small && in.ConsumeBool() ? 2 : 1;
   for (int s = 0; s < statics; ++s) {
     const int cx = s == 0 ? 0 : in.ConsumeIntegralInRange(-8, 8);
     const int cy = s == 0 ? 0 : in.ConsumeIntegralInRange(-8, 8);
-    auto p = polygon(in, cx, cy, 4);
+    auto p = polygon(in, cx, cy, 4, small ? 4 : 5);
     if (!p) return;
     yaml += "  - name: s" + std::to_string(s) + "\n    vertices: " + *p + "\n";
   }
-  auto m = polygon(in, 0, 0, 2);
+  auto m = polygon(in, 0, 0, 2, small ? 3 : 5);
   if (!m) return;
   yaml += "moving:\n  name: part\n  vertices: " + *m + "\n";
   // A window [lo, hi] of at most 20 degrees (or a t= window), never wrapping.

@@ -75,8 +75,11 @@ for h in "${harnesses[@]}"; do
   echo "fuzz: $h for $seconds s (log $log)"
   t0=$(now)
   # libFuzzer exits non-zero on a finding; the artifacts below decide.
+  # The dictionary is task-file text: no use to fuzz_geometry's decoded bytes.
+  dict=(-dict=fuzz/task.dict)
+  [ "$h" = fuzz_geometry ] && dict=()
   build/fuzz/fuzz/"$h" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
-    -max_len="$(max_len "$h")" -dict=fuzz/task.dict -print_final_stats=1 \
+    -max_len="$(max_len "$h")" "${dict[@]}" -print_final_stats=1 \
     -artifact_prefix="$artifacts/" "$work" "fuzz/corpus/$h" >"$log" 2>&1 || true
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
   last=$(grep -E '^#[0-9]+' "$log" | tail -n 1 || true)
