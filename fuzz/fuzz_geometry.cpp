@@ -37,8 +37,8 @@ using namespace fineplan;
 constexpr std::size_t kMaxContactsForTopology = 24;
 constexpr std::size_t kMaxSliceChecks = 8;
 
-// FUZZ_GEOMETRY_TRACE=1 prints each valid task's size and stage times (to
-// tune the caps above).
+// FUZZ_GEOMETRY_TRACE=1 prints each valid task, its size and stage times (to
+// tune the caps above and to read a finding).
 const bool kTrace = std::getenv("FUZZ_GEOMETRY_TRACE") != nullptr;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -167,6 +167,9 @@ void run(FuzzedDataProvider& in) {
 
   const double slice_seconds = seconds_since(t0);
   const bool skip = model->contacts().size() > kMaxContactsForTopology;
+  if (kTrace)
+    std::fprintf(stderr, "trace: task\n%strace: at (%s, %s, t=%s)\n", yaml.c_str(),
+                 to_string(x).c_str(), to_string(y).c_str(), phi->t_string().c_str());
   if (kTrace)
     std::fprintf(stderr, "trace: %zu contacts, classify+slice %.3f s%s\n", model->contacts().size(),
                  slice_seconds, skip ? ", topology skipped" : "");

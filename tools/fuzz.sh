@@ -7,8 +7,8 @@
 #
 # New corpus entries go to build/fuzz/corpus/HARNESS (outside git), the seeds
 # are fuzz/corpus/HARNESS; crash, leak, timeout and oom inputs go to
-# build/fuzz/artifacts/HARNESS/. Exit status 1 when any such input was
-# produced, 2 on a usage error.
+# build/fuzz/artifacts/HARNESS/. Exit status 1 when this run produced any
+# such input, 2 on a usage error.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -73,6 +73,8 @@ for h in "${harnesses[@]}"; do
   log=build/fuzz/$h.log
   mkdir -p "$work" "$artifacts"
   echo "fuzz: $h for $seconds s (log $log)"
+  # Only this run's artifacts count: older ones stay for reading.
+  touch "$artifacts/.start"
   t0=$(now)
   # libFuzzer exits non-zero on a finding; the artifacts below decide.
   # The dictionary is task-file text: no use to fuzz_geometry's decoded bytes.
@@ -85,15 +87,15 @@ for h in "${harnesses[@]}"; do
   last=$(grep -E '^#[0-9]+' "$log" | tail -n 1 || true)
   cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<<"$last")
   ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<<"$last")
-  found=$(find "$artifacts" -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' \
-    -o -name 'oom-*' \) | wc -l)
+  found=$(find "$artifacts" -type f -newer "$artifacts/.start" \( -name 'crash-*' -o -name 'leak-*' \
+    -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
   line="$h: $(elapsed "$t0") s, runs ${runs:-?}, cov ${cov:-?}, ft ${ft:-?}, corpus $(ls "$work" | wc -l) new, artifacts $found"
   echo "fuzz: $line"
   summary+=("$line")
   if [ "$found" -gt 0 ]; then
     status=1
     grep -E '^(==[0-9]+==ERROR|SUMMARY|property failed|uncaught|.*runtime error)' "$log" | head -n 5 || true
-    find "$artifacts" -type f | sed 's/^/  artifact: /'
+    find "$artifacts" -type f -newer "$artifacts/.start" | sed 's/^/  artifact: /'
   fi
 done
 echo "fuzz: summary"
