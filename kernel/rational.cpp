@@ -98,8 +98,8 @@ std::optional<Rational> parse_signed(std::string_view text, long limit, bool* to
 
 std::optional<Rational> parse_rational(std::string_view text) {
   // No input limit, but no absurd computation either (10^(10^7) would take
-  // seconds): at most 100 000 digits.
-  return parse_signed(text, 100000, nullptr);
+  // seconds): at most 100 001 digits, 10^100000.
+  return parse_signed(text, 100001, nullptr);
 }
 
 std::optional<Rational> parse_input_number(std::string_view text, bool* too_large) {
