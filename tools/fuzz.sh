@@ -56,6 +56,7 @@ fi
 echo "fuzz: dependencies $(elapsed "$t0") s"
 
 t0=$(now)
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true  # objects shared across checkouts
 cmake -S . -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 \
   -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DFINEPLAN_FUZZ=ON \
   -DFINEPLAN_BUILD_TESTS=OFF -DFINEPLAN_BUILD_BENCH=OFF \

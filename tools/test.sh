@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every test: the release build's suites, then the same suites under
 # AddressSanitizer and UndefinedBehaviorSanitizer (on the smaller fixtures),
-# then the format, tidy and layering checks. Prints each stage's time.
+# then the format, tidy and layering checks, and each libFuzzer harness for
+# 30 s (tools/fuzz.sh --ci). Prints each stage's time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # ccache keyed on paths relative to the checkout, so another clone (CI's)
@@ -29,5 +30,6 @@ stage "release tests" ctest --preset release -j"$(nproc)"
 stage "sanitizer build" configure_build debug
 stage "sanitizer tests" ctest --preset debug -j"$(nproc)"
 stage "format and tidy" tools/check-format.sh
+stage "fuzzing (30 s a harness)" tools/fuzz.sh --ci
 echo "== fineplan test stages:"
 printf '   %s\n' "${summary[@]}"
