@@ -1,0 +1,39 @@
+#include "apps/cli/engine.h"
+
+#include "apps/cli/args.h"
+#include "apps/cli/output.h"
+
+namespace fineplan::cli {
+
+EnvelopeRun envelope_run(const ContactModel& model, const std::string& slack_text) {
+  Rational slack = default_envelope_slack(model.task());
+  if (!slack_text.empty()) {
+    slack = number_arg(slack_text, "--slack");
+    if (sign(slack) <= 0) throw UsageError("--slack must be positive, e.g. 1/100000");
+  }
+  EnvelopeRun run;
+  {
+    set_activity("computing the contact-space slices of " + model.task().file);
+    Progress bar("fineplan: contact-space slices");
+    run.topo = topology(model, [&](std::size_t d, std::size_t t) { bar(d, t); });
+  }
+  set_activity("computing the envelopes CU and CUr of " + model.task().file);
+  run.cu = envelopes(model, run.topo, Variant::CU, slack);
+  run.cur = envelopes(model, run.topo, Variant::CUr, slack);
+  return run;
+}
+
+const Topology& Engine::topology() {
+  if (!topo_) {
+    set_activity("computing the topology of " + model_.task().file);
+    topo_ = fineplan::topology(model_, [](std::size_t d, std::size_t t) { Progress::count(d, t); });
+  }
+  return *topo_;
+}
+
+const EnvelopeRun& Engine::envelopes() {
+  if (!run_) run_ = envelope_run(model_, "");
+  return *run_;
+}
+
+}  // namespace fineplan::cli

@@ -1,0 +1,35 @@
+// The task's topology and envelopes, computed once for every query of a run
+// (one command line, or every line of --batch).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "cspace/topology.h"
+#include "uncertainty/envelope.h"
+
+namespace fineplan::cli {
+
+// The topology and both envelopes of a task, with a progress bar; slack_text
+// empty: the task's default slack.
+struct EnvelopeRun {
+  Topology topo;
+  Envelopes cu, cur;
+};
+EnvelopeRun envelope_run(const ContactModel& model, const std::string& slack_text);
+
+// Built on first use.
+class Engine {
+ public:
+  explicit Engine(const ContactModel& model) : model_(model) {}
+  const ContactModel& model() const { return model_; }
+  const Topology& topology();  // without a progress bar
+  const EnvelopeRun& envelopes();
+
+ private:
+  const ContactModel& model_;
+  std::optional<Topology> topo_;
+  std::optional<EnvelopeRun> run_;
+};
+
+}  // namespace fineplan::cli
