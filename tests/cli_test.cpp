@@ -1,15 +1,27 @@
 // The command line as a user meets it: exit statuses, JSON, files written
 // whole or not at all (INTERFACE §1, §4).
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <random>
+#include <set>
+#include <sstream>
 #include <string>
+#include <thread>
+
+extern char** environ;
 
 namespace {
 
@@ -21,10 +33,8 @@ struct Outcome {
 };
 
 // stderr: where the program's standard error goes ("2>&1": with the output).
-Outcome run(const std::string& binary, const std::string& args,
-            const std::string& stderr_to = "2>&1") {
-  std::string cmd =
-      std::string(FINEPLAN_BINARY_DIR) + "/apps/" + binary + " " + args + " " + stderr_to;
+// Runs a shell command line; its exit status and standard output.
+Outcome shell(const std::string& cmd) {
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
   std::string out;
   std::array<char, 4096> buf{};
@@ -32,6 +42,11 @@ Outcome run(const std::string& binary, const std::string& args,
     out.append(buf.data(), n);
   int status = pclose(pipe.release());
   return {WEXITSTATUS(status), out};
+}
+
+Outcome run(const std::string& binary, const std::string& args,
+            const std::string& stderr_to = "2>&1") {
+  return shell(std::string(FINEPLAN_BINARY_DIR) + "/apps/" + binary + " " + args + " " + stderr_to);
 }
 
 fs::path temp_dir() {
@@ -388,6 +403,240 @@ TEST(Cli, MotionFineAndGross) {
   Outcome deep = run("fineplan", "motion default -20 -20 0 -21 -20 0");
   EXPECT_EQ(deep.status, 2) << deep.out;
   EXPECT_NE(deep.out.find("CiI"), std::string::npos) << deep.out;
+}
+
+// ---- Outputs written whole or not at all (reliability, item 3) ----
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// The names in `dir` that are fineplan's temporaries.
+std::vector<std::string> temporaries_in(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.find(".tmp-fineplan") != std::string::npos) out.push_back(name);
+  }
+  return out;
+}
+
+std::set<std::string> names_in(const fs::path& dir) {
+  std::set<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.insert(e.path().filename().string());
+  return out;
+}
+
+const std::string kBin = std::string(FINEPLAN_BINARY_DIR) + "/apps/fineplan";
+
+TEST(Cli, JsonNamingADirectoryIsRefusedAndLeavesNoTemporary) {
+  fs::path d = temp_dir();
+  fs::create_directories(d / "adir");
+  write(d / "adir" / "keep.txt", "keep");
+  Outcome r = run("fineplan", "slice default 0 --json " + (d / "adir").string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("is a directory"), std::string::npos) << r.out;
+  EXPECT_TRUE(temporaries_in(d).empty());
+  EXPECT_EQ(read_text(d / "adir" / "keep.txt"), "keep");
+  fs::remove_all(d);
+}
+
+TEST(Cli, AnOutputInAMissingFolderIsRefusedBeforeAnyIsWritten) {
+  fs::path d = temp_dir();
+  Outcome r = run("fineplan", "slice default 0 --svg " + (d / "ok.svg").string() + " --json " +
+                                  (d / "missing" / "x.json").string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("does not exist"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "ok.svg"));
+  Outcome c = run("fineplan", "cspace default --svg " + (d / "svg").string() + " --json " +
+                                  (d / "missing" / "x.json").string());
+  EXPECT_EQ(c.status, 2) << c.out;
+  EXPECT_FALSE(fs::exists(d / "svg"));
+  EXPECT_TRUE(temporaries_in(d).empty());
+  fs::remove_all(d);
+}
+
+TEST(Cli, JsonIsWrittenThroughASymbolicLink) {
+  fs::path d = temp_dir();
+  fs::create_directories(d / "real");
+  write(d / "real" / "target.json", "old");
+  fs::create_symlink("real/target.json", d / "link.json");
+  Outcome r = run("fineplan", "slice default 0 --json " + (d / "link.json").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(fs::is_symlink(d / "link.json"));
+  auto j = nlohmann::json::parse(read_text(d / "real" / "target.json"));
+  EXPECT_EQ(j["orientation"]["t"], "0");
+  EXPECT_TRUE(temporaries_in(d).empty());
+  EXPECT_TRUE(temporaries_in(d / "real").empty());
+  fs::remove_all(d);
+}
+
+TEST(Cli, AnExistingSvgDirectoryIsReplacedWhole) {
+  fs::path d = temp_dir();
+  fs::create_directories(d / "svg");
+  write(d / "svg" / "stale.svg", "old");
+  Outcome r = run("fineplan", "cspace default --json " + (d / "c.json").string() + " --svg " +
+                                  (d / "svg").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_FALSE(fs::exists(d / "svg" / "stale.svg"));
+  EXPECT_TRUE(fs::exists(d / "svg" / "cell_000.svg"));
+  EXPECT_TRUE(temporaries_in(d).empty());
+  fs::remove_all(d);
+}
+
+TEST(Cli, TimeoutStopsCspaceWithStatus4AndWritesNothing) {
+  fs::path d = temp_dir();
+  const auto t0 = std::chrono::steady_clock::now();
+  Outcome r = run("fineplan", "cspace " + std::string(FINEPLAN_TEST_DATA) +
+                                  "/corpus/nonconvex_pair.yaml --timeout 0.5 --json " +
+                                  (d / "c.json").string() + " --svg " + (d / "svg").string());
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(r.status, 4) << r.out;
+  EXPECT_LT(s, 5.0);
+  EXPECT_NE(r.out.find("--timeout 0.5 s passed while computing"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "c.json"));
+  EXPECT_FALSE(fs::exists(d / "svg"));
+  EXPECT_TRUE(temporaries_in(d).empty());
+  EXPECT_EQ(run("fineplan", "cspace default --timeout soon").status, 2);
+  fs::remove_all(d);
+}
+
+// Starts fineplan with arguments, its output to /dev/null.
+pid_t spawn(const std::vector<std::string>& args) {
+  std::vector<std::string> all{kBin};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  EXPECT_EQ(posix_spawn(&pid, kBin.c_str(), &fa, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  return pid;
+}
+
+// SIGINT or SIGTERM at random moments of a run of several seconds: the JSON
+// and the SVG directory are each the old ones or the complete new ones.
+TEST(Cli, KilledAtRandomMomentsLeavesOldOrCompleteOutputs) {
+  fs::path d = temp_dir();
+  const std::string task = std::string(FINEPLAN_TEST_DATA) + "/corpus/pocket.yaml";
+  const fs::path ref_json = d / "ref.json", ref_svg = d / "ref_svg";
+  const auto t0 = std::chrono::steady_clock::now();
+  pid_t ref = spawn({"cspace", task, "--json", ref_json.string(), "--svg", ref_svg.string()});
+  int status = 0;
+  ASSERT_EQ(waitpid(ref, &status, 0), ref);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  const double full = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string new_json = read_text(ref_json);
+  const std::set<std::string> new_names = names_in(ref_svg);
+  const fs::path out = d / "out.json", dir = d / "svg";
+  std::mt19937 rng(20261218);
+  std::uniform_real_distribution<double> when(0.0, full * 1.1);
+  for (int k = 0; k < 4; ++k) {
+    write(out, "old json");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    write(dir / "old.svg", "old");
+    const double at = when(rng);
+    pid_t pid = spawn({"cspace", task, "--json", out.string(), "--svg", dir.string()});
+    std::this_thread::sleep_for(std::chrono::duration<double>(at));
+    kill(pid, k % 2 ? SIGTERM : SIGINT);
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    SCOPED_TRACE("killed after " + std::to_string(at) + " s of " + std::to_string(full));
+    const std::string got = read_text(out);
+    EXPECT_TRUE(got == "old json" || got == new_json);
+    if (got != "old json") {
+      EXPECT_EQ(nlohmann::json::parse(got), nlohmann::json::parse(new_json));
+    }
+    const std::set<std::string> names = names_in(dir);
+    EXPECT_TRUE(names == std::set<std::string>{"old.svg"} || names == new_names);
+    EXPECT_EQ(got == new_json, names == new_names) << "the outputs are committed together";
+    EXPECT_TRUE(temporaries_in(d).empty());
+  }
+  fs::remove_all(d);
+}
+
+TEST(Cli, AFailedWriteLeavesTheOldFile) {
+  fs::path d = temp_dir();
+  write(d / "c.json", "old json");
+  // 8 blocks of 1 KiB: the JSON of the default task (about 120 KiB) does not fit.
+  Outcome r = shell("ulimit -f 8; exec " + kBin + " cspace default --json " +
+                    (d / "c.json").string() + " 2>&1");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("cannot write '" + (d / "c.json").string() + "'"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(read_text(d / "c.json"), "old json");
+  EXPECT_TRUE(temporaries_in(d).empty());
+  fs::remove_all(d);
+}
+
+// ---- --batch ----
+
+TEST(Cli, BatchOfMemberQueriesGivesTheLinesOfSeparateRuns) {
+  fs::path d = temp_dir();
+  const std::vector<std::string> queries{"v0/corner.e2 50 25 0", "v0/corner.e2 50 25.7 0",
+                                         "v0/corner.e2 50 25.8 0", "e0/corner.v3 50 25 -1",
+                                         "v1/corner.e2 -7/3 12.5 t=1/7"};
+  std::string batch = "# member queries\n\n";
+  std::string expect;
+  for (const std::string& q : queries) {
+    batch += q + "\n";
+    Outcome one = run_json("fineplan", "member default " + q);
+    ASSERT_EQ(one.status, 0) << one.out;
+    expect += one.out;
+  }
+  write(d / "q.txt", batch);
+  Outcome all = run_json("fineplan", "member default --batch " + (d / "q.txt").string());
+  EXPECT_EQ(all.status, 0) << all.out;
+  EXPECT_EQ(all.out, expect);
+  // A malformed line answers with its number and the run goes on; status 2.
+  write(d / "bad.txt",
+        "v0/corner.e2 50 25 0\nv9/corner.e2 1 2 3\nv0/corner.e2 50 25\n" + queries[1] + "\n");
+  Outcome bad = run_json("fineplan", "member default --batch " + (d / "bad.txt").string());
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  std::istringstream lines(bad.out);
+  std::vector<nlohmann::json> got;
+  for (std::string l; std::getline(lines, l);) got.push_back(nlohmann::json::parse(l));
+  ASSERT_EQ(got.size(), 4u) << bad.out;
+  EXPECT_EQ(got[1]["line"], 2);
+  EXPECT_NE(got[1]["error"].get<std::string>().find("is not a basic contact"), std::string::npos);
+  EXPECT_EQ(got[2]["line"], 3);
+  EXPECT_EQ(got[3]["CUr"], false);
+  fs::remove_all(d);
+}
+
+TEST(Cli, BatchOnEveryQueryCommand) {
+  fs::path d = temp_dir();
+  write(d / "c.txt", "50 25 0\n150 150 0\n");
+  write(d / "m.txt", "50 40 0 50 25 0\n");
+  for (const char* cmd : {"classify", "locate", "partition"}) {
+    Outcome r =
+        run_json("fineplan", std::string(cmd) + " default --batch " + (d / "c.txt").string());
+    EXPECT_EQ(r.status, 0) << cmd << r.out;
+    Outcome one = run_json("fineplan", std::string(cmd) + " default 150 150 0");
+    EXPECT_EQ(r.out.substr(r.out.find('\n') + 1), one.out) << cmd;
+  }
+  Outcome m = run_json("fineplan", "motion default --batch " + (d / "m.txt").string());
+  EXPECT_EQ(m.status, 0) << m.out;
+  EXPECT_EQ(m.out, run_json("fineplan", "motion default 50 40 0 50 25 0").out);
+  EXPECT_EQ(run("fineplan", "member default v0/corner.e2 --batch " + (d / "c.txt").string()).status,
+            2);
+  fs::remove_all(d);
+}
+
+// ---- messages ----
+
+TEST(Cli, MinusInfIsANumberThatIsRefused) {
+  Outcome r = run("fineplan", "classify default -inf 25 0");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("X '-inf' is not a number"), std::string::npos) << r.out;
+  Outcome phi = run("fineplan", "classify default 50 25 -inf");
+  EXPECT_EQ(phi.status, 2) << phi.out;
+  EXPECT_NE(phi.out.find("PHI '-inf' is not an orientation"), std::string::npos) << phi.out;
 }
 
 }  // namespace
