@@ -17,8 +17,8 @@
 //   (a) classify<ExactPolicy> == the contact oracle (tests/support/
 //       contact_oracle.h: class, contact set, order) at configurations in a box,
 //       on random basic contacts (k = 0, 1: vertex on vertex), flush edge on
-//       edge at the flush orientations, and at the vertices and edge points of
-//       exact slices;
+//       edge at the flush orientations, at the vertices and edge points of
+//       exact slices, and 10^-8 to 10^-12 away from a contact;
 //   (b) compute_slice<ExactPolicy> at t = 0, t = inf, up to three rational
 //       flush orientations and one random rational passes the slice checks
 //       (a)-(f) of slice_oracle_test (tests/support/slice_oracle.h);
@@ -149,6 +149,17 @@ class Sampler {
   Config box() { return {in_range(xlo_, xhi_), in_range(ylo_, yhi_), orientation(), "box"}; }
   // One basic contact occurs exactly (k = 0, 1: a vertex on a vertex).
   Config on_surface() { return on_contact(orientation(), between(0, 1) == 0); }
+  // A contact configuration moved by 10^-k (k = 8, 10 or 12) in x or y: the
+  // exact answer is mostly free or obstacle, while the float build's
+  // tolerance (FloatPolicy::eps = 1e-9) may still see a contact.
+  Config near_contact() {
+    Config c = on_surface();
+    const Rational d =
+        pow10_inv(std::vector<int>{8, 10, 12}[between(0, 2)]) * (between(0, 1) == 0 ? 1 : -1);
+    (between(0, 1) == 0 ? c.x : c.y) += d;
+    c.how += " moved by " + to_string(d);
+    return c;
+  }
   Config on_contact(const Orientation& phi, bool type1) {
     const Polygon& B = task_.moving.vertices;
     const int o = between(0, int(task_.statics.size()) - 1);
@@ -213,7 +224,7 @@ class Sampler {
 // ---- The checks of one task ---------------------------------------------------------
 
 struct Budget {
-  int box = 40, surface = 100, flush = 40, slice_points = 60;
+  int box = 40, surface = 100, flush = 40, slice_points = 60, near = 20;
 };
 
 void check_task(const Task& task, const ContactModel& model, std::uint64_t seed, TaskRun& run,
@@ -222,6 +233,7 @@ void check_task(const Task& task, const ContactModel& model, std::uint64_t seed,
   std::vector<Config> configs;
   for (int k = 0; k < budget.box; ++k) configs.push_back(sampler.box());
   for (int k = 0; k < budget.surface; ++k) configs.push_back(sampler.on_surface());
+  for (int k = 0; k < budget.near; ++k) configs.push_back(sampler.near_contact());
   for (int k = 0; k < budget.flush; ++k)
     if (auto c = sampler.flush_fit()) configs.push_back(*c);
 
