@@ -176,7 +176,9 @@ TEST(Filters, AlgebraicSignAtIsNeverWrongForNearlyVanishingPolynomials) {
       std::vector<Rational> p(5);
       for (Rational& c : p) c = Rational(coef(rng), 7);
       const int want = reference_sign(p, a);
-      if (want != 0) EXPECT_EQ(a.sign_at(p), want);
+      if (want != 0) {
+        EXPECT_EQ(a.sign_at(p), want);
+      }
     }
   }
   EXPECT_GT(decided, 100);
