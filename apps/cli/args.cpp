@@ -169,7 +169,7 @@ std::vector<std::string> mark_values(int argc, char** argv) {
   return out;
 }
 
-std::string unmark(std::string text) {
+std::string unmark(const std::string& text) {
   std::string out;
   for (char c : text)
     if (c != kMark) out += c;

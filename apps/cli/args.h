@@ -95,6 +95,6 @@ void expect_words(const std::vector<std::string>& words, std::size_t n, const ch
 // subcommand are marked here so that they reach the positionals as values,
 // and unmarked by value_text (every option does it as a CLI11 transform).
 std::vector<std::string> mark_values(int argc, char** argv);
-std::string unmark(std::string text);
+std::string unmark(const std::string& text);
 
 }  // namespace fineplan::cli

@@ -413,10 +413,16 @@ void Progress::operator()(std::size_t done, std::size_t total) {
   shown_ = true;
   const int width = 30;
   const int filled = total ? static_cast<int>(width * done / total) : width;
-  char line[160];
-  std::snprintf(line, sizeof line, "%s [%s%s] %zu/%zu %.1f s", what_.c_str(),
+  // The estimate of what is left: the mean time of a step so far, times the
+  // steps left (event slices cost more than cell slices, so it is rough).
+  char left[48] = "";
+  if (done > 0 && done < total)
+    std::snprintf(left, sizeof left, ", about %.0f s left",
+                  s * static_cast<double>(total - done) / static_cast<double>(done));
+  char line[200];
+  std::snprintf(line, sizeof line, "%s [%s%s] %zu/%zu %.1f s%s   ", what_.c_str(),
                 std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), done,
-                total, s);
+                total, s, left);
   std::cerr << (tty_ ? "\r" : "") << line << (tty_ ? "" : "\n") << std::flush;
 }
 

@@ -6,6 +6,7 @@
 #include "apps/cli/command.h"
 #include "apps/cli/engine.h"
 #include "apps/cli/output.h"
+#include "apps/cli/query.h"
 #include "io/json_output.h"
 
 namespace fineplan::cli {
@@ -25,27 +26,16 @@ class Member final : public Command {
   }
   int run() override {
     timeout_.arm();
-    if (batch_.given()) {
-      std::vector<std::string> given = config_.words();
-      given.insert(given.begin(), contact_);
-      batch_.refuse_with(given);
-      ContactModel model = load_model(task_.path);
-      Engine engine(model);
-      return batch_.run([&](const std::vector<std::string>& w) {
-        expect_words(w, 4, "CONTACT X Y PHI");
-        Configuration3 c = configuration_arg(w[1], w[2], w[3]);
-        return answer(engine, w[0], c);
-      });
-    }
-    require_positional(contact_, "CONTACT");
-    require_positional(config_.x, "X");
-    require_positional(config_.y, "Y");
-    require_positional(config_.phi, "PHI");
-    Configuration3 c = configuration_arg(config_.x, config_.y, config_.phi);
-    ContactModel model = load_model(task_.path);
-    Engine engine(model);
-    print_result(answer(engine, contact_, c).dump() + "\n");
-    return 0;
+    std::vector<std::string> words = config_.words();
+    words.insert(words.begin(), contact_);
+    return run_query(
+        task_, batch_, {"CONTACT", "X", "Y", "PHI"}, words,
+        [](const std::vector<std::string>& w) {
+          return std::pair{w[0], configuration_arg(w[1], w[2], w[3])};
+        },
+        [](Engine& engine, const std::pair<std::string, Configuration3>& q) {
+          return answer(engine, q.first, q.second);
+        });
   }
 
  private:

@@ -6,6 +6,7 @@
 #include "apps/cli/command.h"
 #include "apps/cli/engine.h"
 #include "apps/cli/output.h"
+#include "apps/cli/query.h"
 #include "io/json_output.h"
 #include "uncertainty/partition.h"
 
@@ -28,38 +29,21 @@ class Motion final : public Command {
   }
   int run() override {
     timeout_.arm();
-    if (batch_.given()) {
-      std::vector<std::string> given = from_.words(), more = to_.words();
-      given.insert(given.end(), more.begin(), more.end());
-      batch_.refuse_with(given);
-      ContactModel model = load_model(task_.path);
-      Engine engine(model);
-      return batch_.run([&](const std::vector<std::string>& w) {
-        expect_words(w, 6, "X1 Y1 PHI1 X2 Y2 PHI2");
-        return answer(engine, w);
-      });
-    }
-    for (const ConfigArg* c : {&from_, &to_}) {
-      require_positional(c->x, c->x_name);
-      require_positional(c->y, c->y_name);
-      require_positional(c->phi, c->phi_name);
-    }
-    std::vector<std::string> w = from_.words(), more = to_.words();
-    w.insert(w.end(), more.begin(), more.end());
-    Configuration3 a = configuration_arg(w[0], w[1], w[2], "X1", "Y1");
-    Configuration3 b = configuration_arg(w[3], w[4], w[5], "X2", "Y2");
-    ContactModel model = load_model(task_.path);
-    Engine engine(model);
-    print_result(answer(engine, a, b).dump() + "\n");
-    return 0;
+    std::vector<std::string> words = from_.words(), more = to_.words();
+    words.insert(words.end(), more.begin(), more.end());
+    return run_query(
+        task_, batch_,
+        {from_.x_name, from_.y_name, from_.phi_name, to_.x_name, to_.y_name, to_.phi_name}, words,
+        [](const std::vector<std::string>& w) {
+          return std::pair{configuration_arg(w[0], w[1], w[2], "X1", "Y1"),
+                           configuration_arg(w[3], w[4], w[5], "X2", "Y2")};
+        },
+        [](Engine& engine, const std::pair<Configuration3, Configuration3>& q) {
+          return answer(engine, q.first, q.second);
+        });
   }
 
  private:
-  static nlohmann::json answer(Engine& engine, const std::vector<std::string>& w) {
-    Configuration3 a = configuration_arg(w[0], w[1], w[2], "X1", "Y1");
-    Configuration3 b = configuration_arg(w[3], w[4], w[5], "X2", "Y2");
-    return answer(engine, a, b);
-  }
   static nlohmann::json answer(Engine& engine, const Configuration3& a, const Configuration3& b) {
     const ContactModel& model = engine.model();
     check_in_window(model, a.phi, "PHI1");

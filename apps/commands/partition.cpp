@@ -6,6 +6,7 @@
 #include "apps/cli/command.h"
 #include "apps/cli/engine.h"
 #include "apps/cli/output.h"
+#include "apps/cli/query.h"
 #include "io/json_output.h"
 #include "uncertainty/partition.h"
 
@@ -25,23 +26,10 @@ class Partition final : public Command {
   }
   int run() override {
     timeout_.arm();
-    if (batch_.given()) {
-      batch_.refuse_with(config_.words());
-      ContactModel model = load_model(task_.path);
-      Engine engine(model);
-      return batch_.run([&](const std::vector<std::string>& w) {
-        expect_words(w, 3, "X Y PHI");
-        return answer(engine, configuration_arg(w[0], w[1], w[2]));
-      });
-    }
-    require_positional(config_.x, "X");
-    require_positional(config_.y, "Y");
-    require_positional(config_.phi, "PHI");
-    Configuration3 c = configuration_arg(config_.x, config_.y, config_.phi);
-    ContactModel model = load_model(task_.path);
-    Engine engine(model);
-    print_result(answer(engine, c).dump() + "\n");
-    return 0;
+    return run_query(
+        task_, batch_, {"X", "Y", "PHI"}, config_.words(),
+        [](const std::vector<std::string>& w) { return configuration_arg(w[0], w[1], w[2]); },
+        [](Engine& engine, const Configuration3& c) { return answer(engine, c); });
   }
 
  private:
