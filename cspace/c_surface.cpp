@@ -65,7 +65,8 @@ CForm CForm::from_exact(const TrigAffine<Rational>& f) {
     Interval m(0);
     for (const Rational& q : v) {
       const Interval i = to_interval(q);
-      m += Interval(std::max(std::fabs(i.inf()), std::fabs(i.sup())));
+      const double bound = std::max(std::fabs(i.inf()), std::fabs(i.sup()));
+      m += Interval(bound, bound);  // the pair form: bound may be inf
       if (!within_relative_bound(q, q.get_d())) out.filterable = false;
     }
     return m.sup();

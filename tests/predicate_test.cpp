@@ -182,7 +182,8 @@ TEST(Filters, AlgebraicSignAtIsNeverWrongForNearlyVanishingPolynomials) {
     }
   }
   EXPECT_GT(decided, 100);
-  const PredicateCount* c = count_of(predicate_counts(), "algebraic.sign_at");
+  const auto counts = predicate_counts();
+  const PredicateCount* c = count_of(counts, "algebraic.sign_at");
   ASSERT_NE(c, nullptr);
   EXPECT_GT(c->filtered, 0u);
   EXPECT_GT(c->exact, 0u);
