@@ -523,7 +523,12 @@ pid_t spawn(const std::vector<std::string>& args) {
 // and the SVG directory are each the old ones or the complete new ones.
 TEST(Cli, KilledAtRandomMomentsLeavesOldOrCompleteOutputs) {
   fs::path d = temp_dir();
+#ifdef __SANITIZE_ADDRESS__
+  // pocket takes minutes under the sanitizers; this one seconds.
+  const std::string task = std::string(FINEPLAN_TEST_DATA) + "/corpus/vertex_on_vertex.yaml";
+#else
   const std::string task = std::string(FINEPLAN_TEST_DATA) + "/corpus/pocket.yaml";
+#endif
   const fs::path ref_json = d / "ref.json", ref_svg = d / "ref_svg";
   const auto t0 = std::chrono::steady_clock::now();
   pid_t ref = spawn({"cspace", task, "--json", ref_json.string(), "--svg", ref_svg.string()});
