@@ -1,5 +1,7 @@
 #include "apps/cli/output.h"
 
+#include "kernel/rational.h"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -182,9 +184,10 @@ void TimeoutArg::declare(CLI::App& sub) {
 
 void TimeoutArg::arm() const {
   if (seconds.empty()) return;
-  char* end = nullptr;
-  const double s = std::strtod(seconds.c_str(), &end);
-  if (end == seconds.c_str() || *end != '\0' || !std::isfinite(s) || s <= 0)
+  // Read exactly like every number of fineplan; only the deadline is a double.
+  const auto exact = parse_input_number(seconds);
+  const double s = exact ? exact->get_d() : 0.0;
+  if (!exact || *exact <= 0 || !std::isfinite(s))
     throw UsageError("--timeout '" + seconds +
                      "' is not a positive number of seconds; write e.g. 60 or 0.5");
   Watch& w = watch();
