@@ -181,7 +181,7 @@ void run(FuzzedDataProvider& in) {
                  topo.sweep.cells.size(), topo.states.states.size());
   const auto& window = *model->task().orientation_window;
   if (*phi < window[0] || window[1] < *phi) return;
-  const Location loc = locate(*model, topo, x, y, *phi);
+  const ConfigurationLocation loc = locate(*model, topo, x, y, *phi);
   if (loc.classification.kind != c.kind || loc.classification.contacts != c.contacts)
     fail("locate and classify disagree at (" + to_string(x) + ", " + to_string(y) +
              ", t=" + phi->t_string() + ")",
