@@ -100,6 +100,11 @@ struct AlgebraicReal::Impl {
   // A double interval holding the root (an irrational one), for the filter of
   // sign_at: set on first use, after refining the isolating interval.
   std::optional<std::pair<double, double>> box;
+  // defining_polynomial() of an irrational root, with the CGAL polynomial it
+  // was read from: CGAL may replace a root's polynomial by a factor when it
+  // compares roots, and then the cache is read again. Q(t*) arithmetic
+  // (RootNumber::normalize) asks for it on every operation.
+  std::optional<std::pair<Polynomial, std::vector<Integer>>> defining;
 };
 
 namespace {
@@ -125,7 +130,7 @@ std::optional<int> filtered_sign(const std::vector<Coefficient>& c,
 AlgebraicReal::AlgebraicReal() : AlgebraicReal(Rational(0)) {}
 
 AlgebraicReal::AlgebraicReal(const Rational& q)
-    : impl_(std::make_shared<Impl>(Impl{Root(to_bound(q)), std::optional<Rational>(q), {}})) {}
+    : impl_(std::make_shared<Impl>(Impl{Root(to_bound(q)), std::optional<Rational>(q), {}, {}})) {}
 
 std::vector<AlgebraicReal> AlgebraicReal::real_roots(const std::vector<Integer>& coefficients) {
   std::vector<Integer> c = trimmed(coefficients);
@@ -134,7 +139,8 @@ std::vector<AlgebraicReal> AlgebraicReal::real_roots(const std::vector<Integer>&
   if (c.size() == 1) return out;
   std::vector<std::pair<Root, Kernel::Multiplicity_type>> roots;
   kernel().solve_1_object()(to_polynomial(c), std::back_inserter(roots));
-  for (auto& r : roots) out.push_back(AlgebraicReal(std::make_shared<Impl>(Impl{r.first, {}, {}})));
+  for (auto& r : roots)
+    out.push_back(AlgebraicReal(std::make_shared<Impl>(Impl{r.first, {}, {}, {}})));
   std::sort(out.begin(), out.end(),
             [](const AlgebraicReal& a, const AlgebraicReal& b) { return a.compare(b) < 0; });
   return out;
@@ -180,7 +186,7 @@ int AlgebraicReal::sign_at(const std::vector<Integer>& polynomial) const {
   // polynomial in it, and a refinement that lands exactly on a rational root
   // collapses the interval to a point, violating the low < high precondition
   // of its next Descartes test (CGAL 5.5.1; caught by the debug build).
-  if (auto r = rational_value()) return sgn(evaluate(c, *r));
+  if (is_rational()) return sgn(evaluate(c, **impl_->rational));
   static thread_local PredicateStats stats("algebraic.sign_at");
   return filtered(
       stats, [&]() { return filtered_sign(c, box()); },
@@ -192,7 +198,7 @@ int AlgebraicReal::sign_at(const std::vector<Integer>& polynomial) const {
 int AlgebraicReal::sign_at(const std::vector<Rational>& polynomial) const {
   std::size_t n = polynomial.size();
   while (n > 0 && polynomial[n - 1] == 0) --n;
-  if (n <= 1 || rational_value()) return sign_at(integer_multiple(polynomial));
+  if (n <= 1 || is_rational()) return sign_at(integer_multiple(polynomial));
   // The interval filter on the rational coefficients (saving the integer
   // conversion); an interval that cannot decide falls back to CGAL.
   static thread_local PredicateStats stats("algebraic.sign_at");
@@ -266,9 +272,20 @@ std::optional<Rational> AlgebraicReal::rational_value() const {
   return **impl_->rational;
 }
 
-std::vector<Integer> AlgebraicReal::defining_polynomial() const {
-  if (auto r = rational_value()) return {Integer(-r->get_num()), r->get_den()};
-  return primitive_coefficients(impl_->root.polynomial());
+const std::vector<Integer>& AlgebraicReal::defining_polynomial() const {
+  Impl& m = *impl_;
+  if (is_rational()) {
+    if (!m.defining) {
+      const Rational& r = **m.rational;
+      m.defining.emplace(m.root.polynomial(),
+                         std::vector<Integer>{Integer(-r.get_num()), r.get_den()});
+    }
+    return m.defining->second;
+  }
+  const Polynomial& p = m.root.polynomial();
+  if (!m.defining || !m.defining->first.is_identical(p))
+    m.defining.emplace(p, primitive_coefficients(p));
+  return m.defining->second;
 }
 
 std::pair<Rational, Rational> AlgebraicReal::isolating_interval() const {

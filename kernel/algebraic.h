@@ -58,8 +58,9 @@ class AlgebraicReal {
   // A primitive squarefree integer polynomial with positive leading
   // coefficient having this number as a root: b t - a for a rational a / b,
   // otherwise the squarefree factor the root was isolated with (it is not
-  // factored further into irreducibles over Q).
-  std::vector<Integer> defining_polynomial() const;
+  // factored further into irreducibles over Q). Computed once and kept: the
+  // reference is valid until the next call on this number or on a copy of it.
+  const std::vector<Integer>& defining_polynomial() const;
   // Rationals lo < hi such that this number is the only root of
   // defining_polynomial() in the open interval (lo, hi), and neither end is a
   // root. For a rational number a the interval is (a - 1, a + 1).

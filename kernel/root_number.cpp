@@ -84,7 +84,7 @@ RootNumber RootNumber::ratio(std::shared_ptr<const AlgebraicReal> theta, Poly p,
 
 void RootNumber::normalize() {
   if (theta_) {
-    const std::vector<Integer> m = theta_->defining_polynomial();
+    const std::vector<Integer>& m = theta_->defining_polynomial();
     if (m.size() >= 2) {
       num_ = reduce(std::move(num_), m);
       den_ = reduce(std::move(den_), m);
