@@ -177,7 +177,11 @@ TEST_P(CVertexBrute, CVerticesEqualTheBruteForceOverTriples) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Fixtures, CVertexBrute, ::testing::ValuesIn(brute_fixtures()),
+INSTANTIATE_TEST_SUITE_P(Fixtures, CVertexBrute,
+                         ::testing::ValuesIn(testing_support::split_long(brute_fixtures(), false)),
+                         testing_support::ParamName());
+INSTANTIATE_TEST_SUITE_P(Long, CVertexBrute,
+                         ::testing::ValuesIn(testing_support::split_long(brute_fixtures(), true)),
                          testing_support::ParamName());
 
 }  // namespace

@@ -354,7 +354,11 @@ std::vector<testing_support::Fixture> cell_fixtures() {
   return out;
 }
 
-INSTANTIATE_TEST_SUITE_P(Fixtures, Cells, ::testing::ValuesIn(cell_fixtures()),
+INSTANTIATE_TEST_SUITE_P(Fixtures, Cells,
+                         ::testing::ValuesIn(testing_support::split_long(cell_fixtures(), false)),
+                         testing_support::ParamName{});
+INSTANTIATE_TEST_SUITE_P(Long, Cells,
+                         ::testing::ValuesIn(testing_support::split_long(cell_fixtures(), true)),
                          testing_support::ParamName{});
 
 }  // namespace

@@ -29,6 +29,7 @@
 #include "cspace/slice.h"
 #include "kernel/certified.h"
 #include "kernel/task.h"
+#include "tests/support/fixtures.h"
 
 namespace fineplan {
 namespace {
@@ -528,7 +529,12 @@ TEST_P(BruteForceTest, PrunedEventsContainEveryRealBruteForceEvent) {
   for (const std::string& m : rep.misses) ADD_FAILURE() << "missing: " << m;
 }
 
-INSTANTIATE_TEST_SUITE_P(Fixtures, BruteForceTest, ::testing::ValuesIn(brute_fixtures()), Name());
+INSTANTIATE_TEST_SUITE_P(Fixtures, BruteForceTest,
+                         ::testing::ValuesIn(testing_support::split_long(brute_fixtures(), false)),
+                         Name());
+INSTANTIATE_TEST_SUITE_P(Long, BruteForceTest,
+                         ::testing::ValuesIn(testing_support::split_long(brute_fixtures(), true)),
+                         Name());
 
 class CertificationTest : public ::testing::TestWithParam<std::string> {};
 

@@ -797,7 +797,13 @@ TEST_P(Containment, RealContactsLieInTheirEnvelopes) {
             << "; tightness: " << tight.checked << " boundary points\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, Containment, ::testing::ValuesIn(containment_fixtures()),
+INSTANTIATE_TEST_SUITE_P(Corpus, Containment,
+                         ::testing::ValuesIn(testing_support::split_long(containment_fixtures(),
+                                                                         false)),
+                         ParamName());
+INSTANTIATE_TEST_SUITE_P(Long, Containment,
+                         ::testing::ValuesIn(testing_support::split_long(containment_fixtures(),
+                                                                         true)),
                          ParamName());
 
 // The check can fail: envelopes built with every tolerance halved miss real

@@ -45,6 +45,28 @@ inline std::filesystem::path fixture_path(const std::string& name) {
   return kCorpus / (name + ".yaml");
 }
 
+// The independent checks that take tens of seconds on the largest fixtures
+// (brute forces over triples, containment sampling) are instantiated for
+// those fixtures under the prefix "Long/" (on_demand below). The default test
+// presets, and so CI, leave "Long/" out; `ctest --preset long` runs it
+// (README "Testing"). The same checks run in CI on every other fixture.
+inline bool is_long_fixture(const std::string& name) {
+  return name == "nonconvex_pair" || name == "pocket" || name.rfind("irregular", 0) == 0;
+}
+inline const std::string& fixture_name(const std::string& name) {
+  return name;
+}
+template <class T>
+const std::string& fixture_name(const T& fixture) {
+  return fixture.name;
+}
+// The fixtures of `all` that are (on_demand = true) or are not long ones.
+template <class T>
+std::vector<T> split_long(std::vector<T> all, bool on_demand) {
+  std::erase_if(all, [&](const T& f) { return is_long_fixture(fixture_name(f)) != on_demand; });
+  return all;
+}
+
 // Sorted by name.
 inline std::vector<Fixture> fixtures() {
   std::vector<Fixture> out;
