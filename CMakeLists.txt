@@ -46,7 +46,7 @@ if(FINEPLAN_FUZZ)
   endif()
   # fuzzer-no-link: coverage instrumentation in the libraries; only the
   # harnesses link libFuzzer's main (fuzz/CMakeLists.txt).
-  # -frounding-math: CGAL's Interval_nt and kernel/impl/interval.h compute under
+  # -frounding-math: CGAL's Interval_nt and backend/interval.h compute under
   # rounding toward +inf, which clang must not constant-fold away (CGAL's
   # config adds the flag for gcc only).
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer

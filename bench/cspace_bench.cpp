@@ -60,13 +60,14 @@
 #define FINEPLAN_CALLGRIND_TOGGLE()
 #endif
 
+#include "backend/interval.h"
 #include "bench/ngon_task.h"
 #include "cspace/classify.h"
 #include "cspace/contact_model.h"
 #include "cspace/policy.h"
 #include "cspace/slice.h"
-#include "kernel/impl/interval.h"
 #include "kernel/orientation.h"
+#include "kernel/predicate.h"
 #include "kernel/task.h"
 
 namespace {

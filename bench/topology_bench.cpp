@@ -49,13 +49,14 @@
 #define FINEPLAN_CALLGRIND_TOGGLE()
 #endif
 
+#include "backend/interval.h"
 #include "bench/ngon_task.h"
 #include "cspace/contact_model.h"
 #include "cspace/critical_orientations.h"
 #include "cspace/float_topology.h"
 #include "cspace/primary_states.h"
 #include "cspace/sweep.h"
-#include "kernel/impl/interval.h"
+#include "kernel/predicate.h"
 #include "kernel/task.h"
 
 namespace {

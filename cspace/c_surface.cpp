@@ -1,6 +1,6 @@
 #include "cspace/c_surface.h"
 
-#include "kernel/impl/interval.h"
+#include "backend/interval.h"
 
 #include <algorithm>
 #include <cmath>

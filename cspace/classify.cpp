@@ -2,8 +2,9 @@
 
 #include <cmath>
 
+#include "backend/interval.h"
 #include "kernel/algebraic.h"
-#include "kernel/impl/interval.h"
+#include "kernel/predicate.h"
 #include "kernel/root_number.h"
 
 namespace fineplan {

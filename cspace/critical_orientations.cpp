@@ -127,7 +127,7 @@
 #include <tuple>
 #include <utility>
 
-#include "kernel/impl/interval.h"
+#include "backend/interval.h"
 
 namespace fineplan {
 

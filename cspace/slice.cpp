@@ -8,7 +8,8 @@
 #include <set>
 #include <type_traits>
 
-#include "kernel/impl/interval.h"
+#include "backend/interval.h"
+#include "kernel/predicate.h"
 
 namespace fineplan {
 namespace {

@@ -8,8 +8,10 @@ configure_file(default_task.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_task.cpp 
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${PROJECT_SOURCE_DIR}/examples/block_corner.yaml)
 
+# backend/ (CGAL's intervals behind fineplan's names) is compiled in here.
 fineplan_library(kernel
-  SOURCES ${KERNEL_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/default_task.cpp
+  SOURCES ${KERNEL_SOURCES} ${PROJECT_SOURCE_DIR}/backend/interval.cpp
+          ${CMAKE_CURRENT_BINARY_DIR}/default_task.cpp
   DEPS CGAL::CGAL PkgConfig::GMPXX PkgConfig::MPFR)
 # yaml-cpp only behind kernel/task_file.cpp (the reader); tests that read
 # expectation files link it themselves.

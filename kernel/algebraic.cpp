@@ -16,8 +16,8 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "backend/interval.h"
 #include "kernel/certified.h"
-#include "kernel/impl/interval.h"
 #include "kernel/predicate.h"
 
 namespace fineplan {

@@ -1,6 +1,6 @@
 #include "kernel/polygon.h"
 
-#include "kernel/impl/interval.h"
+#include "backend/interval.h"
 
 #include <algorithm>
 #include <vector>

@@ -6,7 +6,7 @@
 // "exact"). Each predicate site owns one PredicateStats, named after it
 // ("classify.sign", "slice.side", ...); benchmarks print the table of
 // predicate_counts(). The filtered evaluation itself lives in the internal
-// header kernel/impl/interval.h (it needs CGAL's Interval_nt).
+// header backend/interval.h (it needs CGAL's Interval_nt).
 //
 // Counts are per thread (a plain increment costs nothing next to a
 // predicate; an atomic one would be a visible share of a filtered call).

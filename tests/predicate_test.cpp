@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
+#include "backend/interval.h"
 #include "cspace/classify.h"
 #include "cspace/contact_model.h"
 #include "kernel/algebraic.h"
-#include "kernel/impl/interval.h"
 #include "kernel/predicate.h"
 #include "kernel/task.h"
 #include "tests/support/contact_oracle.h"

@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # The layering of fineplan (DESIGN §1, docs/decisions/0012):
-#   kernel <- cspace <- uncertainty <- states <- planner <- io <- apps
+#   backend <- kernel <- cspace <- uncertainty <- states <- planner <- io <- apps
 # 1. every file includes project headers only from its own folder or folders
 #    to its left (tests/, bench/, fuzz/ may include anything);
-# 2. no domain header (kernel/, cspace/, uncertainty/, states/, planner/)
+# 2. backend/ (the third-party arithmetic the filters need inline: CGAL's
+#    intervals) includes no fineplan folder, and only .cpp files include it;
+# 3. no domain header (kernel/, cspace/, uncertainty/, states/, planner/)
 #    includes nlohmann, yaml-cpp, CGAL, Boost.Graph or Eigen: third-party
-#    types stay in .cpp files and in the internal headers of an impl/ folder,
-#    which only .cpp files (and other impl/ headers) include.
+#    types stay in .cpp files and behind backend/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-layers=(kernel cspace uncertainty states planner io apps)
+layers=(backend kernel cspace uncertainty states planner io apps)
 declare -A rank
 for i in "${!layers[@]}"; do rank[${layers[$i]}]=$i; done
 fail=0
@@ -26,13 +27,13 @@ while IFS= read -r file; do
       echo "layering: $file:${line%%:*} includes $inc ($dep is to the right of $top)"
       fail=1
     fi
-    if [[ $inc == */impl/* && $file == *.h && $file != */impl/* ]]; then
-      echo "layering: $file:${line%%:*} (a public header) includes the internal header $inc"
+    if [[ $dep == backend && $file == *.h && $top != backend ]]; then
+      echo "layering: $file:${line%%:*} (a header) includes $inc: backend/ is for .cpp files only"
       fail=1
     fi
   done < <(grep -n -E '^[[:space:]]*#[[:space:]]*include[[:space:]]*"' "$file" || true)
   case $top in kernel | cspace | uncertainty | states | planner) ;; *) continue ;; esac
-  [[ $file == *.h && $file != */impl/* ]] || continue
+  [[ $file == *.h ]] || continue
   if grep -n -E '^[[:space:]]*#[[:space:]]*include[[:space:]]*<(nlohmann|yaml-cpp|CGAL|boost/graph|Eigen)' \
     "$file"; then
     echo "layering: $file (a domain header) includes a third-party header above; move it behind the .cpp"
@@ -40,4 +41,4 @@ while IFS= read -r file; do
   fi
 done < <(git ls-files '*.h' '*.cpp' '*.hpp')
 if [ "$fail" -ne 0 ]; then exit 1; fi
-echo "layering: $checked files follow kernel <- cspace <- uncertainty <- states <- planner <- io <- apps"
+echo "layering: $checked files follow backend <- kernel <- cspace <- uncertainty <- states <- planner <- io <- apps"

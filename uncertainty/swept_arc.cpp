@@ -1,7 +1,8 @@
 #include "uncertainty/swept_arc.h"
 
+#include "backend/interval.h"
 #include "kernel/certified.h"
-#include "kernel/impl/interval.h"
+#include "kernel/predicate.h"
 
 #include <cmath>
 

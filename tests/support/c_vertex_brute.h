@@ -17,12 +17,12 @@
 #include <string>
 #include <vector>
 
+#include "backend/interval.h"
 #include "cspace/classify.h"
 #include "cspace/contact_model.h"
 #include "cspace/primary_states.h"
 #include "cspace/sweep.h"
 #include "kernel/algebraic.h"
-#include "kernel/impl/interval.h"
 #include "kernel/root_number.h"
 #include "kernel/task.h"
 

@@ -1,5 +1,7 @@
-// The interval and double filters of the exact predicates (an internal
-// header: it includes CGAL; public headers use kernel/predicate.h).
+// The interval arithmetic of the exact predicates' filters: CGAL's
+// Interval_nt behind fineplan's names (backend/ is the layer below kernel/
+// that holds the third-party arithmetic headers; only .cpp files include it,
+// so no domain header carries CGAL; public headers use kernel/predicate.h).
 //
 // A filter evaluates a predicate approximately with a stated error bound and
 // answers when that bound decides the sign; otherwise the exact evaluation
@@ -14,13 +16,11 @@
 #pragma once
 
 #include <CGAL/Interval_nt.h>
+#include <gmpxx.h>
 
 #include <cmath>
 #include <optional>
 #include <utility>
-
-#include "kernel/predicate.h"
-#include "kernel/rational.h"
 
 namespace fineplan {
 
@@ -29,12 +29,12 @@ using Interval = CGAL::Interval_nt<false>;
 using ProtectRounding = CGAL::Protect_FPU_rounding<true>;
 
 // A certified enclosure of q (no rounding-mode requirement).
-Interval to_interval(const Rational& q);
+Interval to_interval(const mpq_class& q);
 
 // d = q.get_d() errs by less than 2u relatively: q is zero, or d is finite
 // and normal (|d| >= DBL_MIN). A subnormal d, or 0 for a nonzero q, errs by up
 // to 2^-1074 absolutely, which another factor of up to 1e308 makes large.
-bool within_relative_bound(const Rational& q, double d);
+bool within_relative_bound(const mpq_class& q, double d);
 
 // The sign of an interval if certain (never for a NaN bound).
 inline std::optional<int> certain_sign(const Interval& v) {

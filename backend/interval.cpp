@@ -1,11 +1,11 @@
-#include "kernel/impl/interval.h"
+#include "backend/interval.h"
 
 #include <cmath>
 #include <limits>
 
 namespace fineplan {
 
-Interval to_interval(const Rational& q) {
+Interval to_interval(const mpq_class& q) {
   // mpq_get_d truncates toward zero, so the true value lies between the
   // truncation and its next double away from zero; that holds for subnormal
   // results too. Beyond double's range it returns an infinity (the value
@@ -25,7 +25,7 @@ Interval to_interval(const Rational& q) {
   return Interval(std::nextafter(d, -inf), d);
 }
 
-bool within_relative_bound(const Rational& q, double d) {
+bool within_relative_bound(const mpq_class& q, double d) {
   return sgn(q) == 0 || (std::isfinite(d) && std::fabs(d) >= std::numeric_limits<double>::min());
 }
 
