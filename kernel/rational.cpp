@@ -68,13 +68,34 @@ std::optional<Rational> parse_unsigned_decimal(std::string_view s, long limit, b
   return value;
 }
 
+// Whether |z| has more than `limit` decimal digits (mpz_sizeinbase may say
+// one digit too many: then the power of ten decides).
+bool more_digits_than(const Integer& z, long limit) {
+  const auto size = static_cast<long>(mpz_sizeinbase(z.get_mpz_t(), 10));
+  if (size <= limit) return false;
+  if (size > limit + 1) return true;
+  Integer power;
+  mpz_ui_pow_ui(power.get_mpz_t(), 10, static_cast<unsigned long>(limit));
+  return mpz_cmpabs(z.get_mpz_t(), power.get_mpz_t()) >= 0;
+}
+
 std::optional<Rational> parse_unsigned(std::string_view s, long limit, bool* too_large) {
   auto slash = s.find('/');
   if (slash == std::string_view::npos) return parse_unsigned_decimal(s, limit, too_large);
   auto num = parse_unsigned_decimal(s.substr(0, slash), limit, too_large);
   auto den = parse_unsigned_decimal(s.substr(slash + 1), limit, too_large);
   if (!num || !den || *den == 0) return std::nullopt;
-  return Rational(*num / *den);
+  Rational value(*num / *den);
+  // Each side within the limit does not keep the quotient within it
+  // (5003/51e-100000 has a numerator of 100004 digits): the value's own
+  // numerator and denominator are held to the limit too, so that every value
+  // read prints as a text that reads back (fuzz finding 5).
+  if (limit > 0 && (more_digits_than(value.get_num(), limit) ||
+                    more_digits_than(value.get_den(), limit))) {
+    if (too_large) *too_large = true;
+    return std::nullopt;
+  }
+  return value;
 }
 
 std::optional<Rational> parse_signed(std::string_view text, long limit, bool* too_large) {

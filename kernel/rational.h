@@ -18,8 +18,10 @@ using Rational = mpq_class;
 
 // Parses `-12`, `12.5`, `+.5`, `1/3`, `-7/3`, `1.5e-3`, `2E4` exactly.
 // Returns nullopt (never throws) when the text is not such a number; a zero
-// denominator is not a number; nor is a numerator or denominator of more than
-// 100 001 digits, 10^100000 (never computed).
+// denominator is not a number; nor is a number whose text or whose value has
+// a numerator or denominator of more than 100 001 digits (10^100000; a side
+// of a/b is refused before it is computed, the quotient after): every value
+// read prints as a text that reads back.
 std::optional<Rational> parse_rational(std::string_view text);
 
 // The numbers a task file or the command line may write: a numerator and a

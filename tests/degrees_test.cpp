@@ -174,6 +174,25 @@ TEST(DegreesTest, ExponentCap) {
   EXPECT_FALSE(parse_orientation("t=1001.e0180001"));
 }
 
+// Each side of a quotient within the cap does not keep the quotient within
+// it: 5003/51e-100000 is 5003e100000/51, a numerator of 100004 digits, which
+// printed would not read back (fuzz finding 5, fuzz/findings/). The value's
+// numerator and denominator are held to the cap; every value read reads back.
+TEST(DegreesTest, QuotientCap) {
+  EXPECT_FALSE(parse_rational("5003/51e-100000"));
+  EXPECT_FALSE(parse_rational("1e-100000/1e100000"));
+  for (const char* text : {"5003/51e-99990", "1e100000/7", "-3e-50000/7e50000"}) {
+    auto q = parse_rational(text);
+    ASSERT_TRUE(q) << text;
+    EXPECT_EQ(parse_rational(to_string(*q)), q) << text;
+  }
+  bool too_large = false;
+  EXPECT_TRUE(parse_input_number("7/1e-1999", &too_large));  // 2000 digits
+  EXPECT_FALSE(too_large);
+  EXPECT_FALSE(parse_input_number("11/1e-1999", &too_large));  // 2001 digits
+  EXPECT_TRUE(too_large);
+}
+
 TEST(DegreesTest, DecimalKnownDigits) {
   // 2 atan(1/2) = 53.130102354155978703144387440906589342408428599290... deg
   std::string a = Orientation::from_t(Rational(1, 2)).degrees_decimal(40);
