@@ -9,6 +9,7 @@
 //   * degrees go to t = tan(phi/2) on the right quarter of the circle (sign of
 //     t = sign of phi reduced into (-180, 180] unless |phi| < 1e-27 where t
 //     may be 0, |t| <= 1 iff |phi| <= 90).
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -53,11 +54,20 @@ void check_rational(const Rational& q, std::string_view input) {
   auto again = fineplan::parse_rational(fineplan::to_string(q));
   if (!again || *again != q) fail("to_string round trip", input);
   auto decimal = fineplan::parse_rational(fineplan::to_decimal(q, 32));
-  if (!decimal) fail("to_decimal does not parse", input);
-  if (sgn(*decimal) != sgn(q) || abs(*decimal) > abs(q)) fail("to_decimal not truncated", input);
-  Integer p;
-  mpz_ui_pow_ui(p.get_mpz_t(), 10, 31);
-  if (abs(q - *decimal) * p > abs(q)) fail("to_decimal has < 32 correct digits", input);
+  if (decimal) {
+    if (sgn(*decimal) != sgn(q) || abs(*decimal) > abs(q)) fail("to_decimal not truncated", input);
+    Integer p;
+    mpz_ui_pow_ui(p.get_mpz_t(), 10, 31);
+    if (abs(q - *decimal) * p > abs(q)) fail("to_decimal has < 32 correct digits", input);
+  } else {
+    // 32 significant digits of a value whose numerator or denominator is near
+    // the 100 001-digit cap of parse_rational can need up to 34 digits more
+    // than the value has (1/3e100000 is 3.33...e-100001): such a decimal is
+    // shown, not read back. Below that size it must read back.
+    const auto size =
+        std::max(mpz_sizeinbase(q.get_num_mpz_t(), 10), mpz_sizeinbase(q.get_den_mpz_t(), 10));
+    if (size + 40 <= 100001) fail("to_decimal does not parse", input);
+  }
   (void)fineplan::to_rounded(q, 3);
   (void)q.get_d();  // `--at X Y` of `slice` draws at double coordinates
 }

@@ -52,27 +52,8 @@ Answer library(const ContactModel& model, const Rational& x, const Rational& y,
 
 class Sampler {
  public:
-  Sampler(const Task& task, std::uint64_t seed) : task_(task), rng_(seed) {
-    flush_ = flush_orientations(task);
-    // A box around the objects: the statics' bounding box grown by a bound
-    // on |b| (|b_x| + |b_y| >= |b|) and a margin.
-    Rational r = 0;
-    for (const Point2& b : task.moving.vertices) r = std::max(r, Rational(abs(b.x) + abs(b.y)));
-    bool first = true;
-    for (const StaticObject& o : task.statics)
-      for (const Point2& a : o.vertices) {
-        if (first || a.x < xlo_) xlo_ = a.x;
-        if (first || a.x > xhi_) xhi_ = a.x;
-        if (first || a.y < ylo_) ylo_ = a.y;
-        if (first || a.y > yhi_) yhi_ = a.y;
-        first = false;
-      }
-    const Rational m = r + 1;
-    xlo_ -= m;
-    xhi_ += m;
-    ylo_ -= m;
-    yhi_ += m;
-  }
+  Sampler(const Task& task, std::uint64_t seed)
+      : task_(task), rng_(seed), flush_(flush_orientations(task)), box_(sampling_box(task)) {}
 
   int uniform_int(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
   bool chance(int num, int den) { return uniform_int(1, den) <= num; }
@@ -108,30 +89,22 @@ class Sampler {
     std::string how;
   };
 
-  Config uniform() { return {in_range(xlo_, xhi_), in_range(ylo_, yhi_), orientation(), "box"}; }
+  Config uniform() {
+    return {in_range(box_.xlo, box_.xhi), in_range(box_.ylo, box_.yhi), orientation(), "box"};
+  }
 
   // A configuration where one basic contact occurs exactly:
   //   type 1: p = a_j + k (a_{j+1} - a_j) - R b_i
   //   type 2: p = a_j - R b_i - k R (b_{i+1} - b_i)
   Config on_surface() {
-    const Polygon& B = task_.moving.vertices;
     const int o = uniform_int(0, int(task_.statics.size()) - 1);
-    const Polygon& A = task_.statics[o].vertices;
-    const int i = uniform_int(0, int(B.size()) - 1);
-    const int j = uniform_int(0, int(A.size()) - 1);
+    const int i = uniform_int(0, int(task_.moving.vertices.size()) - 1);
+    const int j = uniform_int(0, int(task_.statics[o].vertices.size()) - 1);
     const Orientation phi = orientation();
-    const Rotation R(phi);
     const Rational kk = k();
-    Vec p;
-    std::string how;
-    if (chance(1, 2)) {
-      p = vec(A[j]) + scale(kk, vec(A[(j + 1) % A.size()]) - vec(A[j])) - R(vec(B[i]));
-      how = contact_name('v', i, task_.statics[o].name, 'e', j);
-    } else {
-      p = vec(A[j]) - R(vec(B[i])) - scale(kk, R(vec(B[(i + 1) % B.size()]) - vec(B[i])));
-      how = contact_name('e', i, task_.statics[o].name, 'v', j);
-    }
-    return {p.x, p.y, phi, how + " k=" + to_string(kk)};
+    const bool type1 = chance(1, 2);
+    const ContactPosition c = contact_position(task_, o, i, j, phi, kk, type1);
+    return {c.p.x, c.p.y, phi, c.how};
   }
 
   const std::vector<Orientation>& flush() const { return flush_; }
@@ -141,7 +114,7 @@ class Sampler {
   const Task& task_;
   std::mt19937_64 rng_;
   std::vector<Orientation> flush_;
-  Rational xlo_, xhi_, ylo_, yhi_;
+  SampleBox box_;
 };
 
 // ---------------------------------------------------------------------------

@@ -110,22 +110,8 @@ struct Config {
 
 class Sampler {
  public:
-  Sampler(const Task& task, std::uint64_t seed) : task_(task), rng_(seed) {
-    flush_ = flush_orientations(task);
-    Rational r = 0;
-    for (const Point2& b : task.moving.vertices) r = std::max(r, Rational(abs(b.x) + abs(b.y)));
-    bool first = true;
-    for (const StaticObject& o : task.statics)
-      for (const Point2& a : o.vertices) {
-        if (first || a.x < xlo_) xlo_ = a.x;
-        if (first || a.x > xhi_) xhi_ = a.x;
-        if (first || a.y < ylo_) ylo_ = a.y;
-        if (first || a.y > yhi_) yhi_ = a.y;
-        first = false;
-      }
-    const Rational m = r + 1;
-    xlo_ -= m, xhi_ += m, ylo_ -= m, yhi_ += m;
-  }
+  Sampler(const Task& task, std::uint64_t seed)
+      : task_(task), rng_(seed), flush_(flush_orientations(task)), box_(sampling_box(task)) {}
   int between(int lo, int hi) { return rng_.between(lo, hi); }
   Rational in_range(const Rational& lo, const Rational& hi) {
     const int steps = rng_.chance(1, 2) ? 8 : 1024;
@@ -146,7 +132,9 @@ class Sampler {
     const int m = between(2, 7);
     return frac(between(0, m), m);
   }
-  Config box() { return {in_range(xlo_, xhi_), in_range(ylo_, yhi_), orientation(), "box"}; }
+  Config box() {
+    return {in_range(box_.xlo, box_.xhi), in_range(box_.ylo, box_.yhi), orientation(), "box"};
+  }
   // One basic contact occurs exactly (k = 0, 1: a vertex on a vertex).
   Config on_surface() { return on_contact(orientation(), between(0, 1) == 0); }
   // A contact configuration moved by 10^-k (k = 8, 10 or 12) in x or y: the
@@ -161,22 +149,11 @@ class Sampler {
     return c;
   }
   Config on_contact(const Orientation& phi, bool type1) {
-    const Polygon& B = task_.moving.vertices;
     const int o = between(0, int(task_.statics.size()) - 1);
-    const Polygon& A = task_.statics[o].vertices;
-    const int i = between(0, int(B.size()) - 1), j = between(0, int(A.size()) - 1);
-    const Rotation R(phi);
-    const Rational kk = k();
-    Vec p;
-    std::string how;
-    if (type1) {
-      p = vec(A[j]) + scale(kk, vec(A[(j + 1) % A.size()]) - vec(A[j])) - R(vec(B[i]));
-      how = contact_name('v', i, task_.statics[o].name, 'e', j);
-    } else {
-      p = vec(A[j]) - R(vec(B[i])) - scale(kk, R(vec(B[(i + 1) % B.size()]) - vec(B[i])));
-      how = contact_name('e', i, task_.statics[o].name, 'v', j);
-    }
-    return {p.x, p.y, phi, how + " k=" + to_string(kk)};
+    const int i = between(0, int(task_.moving.vertices.size()) - 1);
+    const int j = between(0, int(task_.statics[o].vertices.size()) - 1);
+    const ContactPosition c = contact_position(task_, o, i, j, phi, k(), type1);
+    return {c.p.x, c.p.y, phi, c.how};
   }
   // A flush edge-on-edge fit: at an orientation where moving edge i is
   // antiparallel to static edge j, one end of edge i on edge j (so the two
@@ -218,7 +195,7 @@ class Sampler {
   const Task& task_;
   random_task_detail::Rng rng_;
   std::vector<Orientation> flush_;
-  Rational xlo_, xhi_, ylo_, yhi_;
+  SampleBox box_;
 };
 
 // ---- The checks of one task ---------------------------------------------------------

@@ -27,6 +27,7 @@
 #include "kernel/polygon.h"
 #include "kernel/task.h"
 #include "tests/support/answers.h"
+#include "tests/support/rationals.h"
 
 namespace fineplan::testing_support {
 
@@ -175,19 +176,6 @@ inline Answer oracle(const Task& task, const Vec& p, const Orientation& phi) {
 // ---------------------------------------------------------------------------
 // Orientations.
 
-// sqrt(q) if it is rational.
-inline std::optional<Rational> rational_sqrt(const Rational& q) {
-  Rational c = q;
-  c.canonicalize();
-  if (sgn(c) < 0 || !mpz_perfect_square_p(c.get_num_mpz_t()) ||
-      !mpz_perfect_square_p(c.get_den_mpz_t()))
-    return std::nullopt;
-  Integer n, d;
-  mpz_sqrt(n.get_mpz_t(), c.get_num_mpz_t());
-  mpz_sqrt(d.get_mpz_t(), c.get_den_mpz_t());
-  return Rational(n, d);
-}
-
 // The rational orientations at which a moving edge is parallel to a static
 // edge (flush contacts live there), each once, in the order of the edges:
 // R(theta) g parallel to +-d, t = tan(theta/2) = (g x d) / (|g||d| + g . d),
@@ -227,6 +215,58 @@ inline std::uint64_t seed_of(const std::string& name) {
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char ch : name) h = (h ^ ch) * 1099511628211ull;
   return h;
+}
+
+// ---------------------------------------------------------------------------
+// Sampling configurations (the classification tests).
+
+// A box around the objects: the statics' bounding box grown by a bound on |b|
+// over the moving part's vertices (|b_x| + |b_y| >= |b|) and a margin of 1.
+struct SampleBox {
+  Rational xlo, xhi, ylo, yhi;
+};
+inline SampleBox sampling_box(const Task& task) {
+  Rational r = 0;
+  for (const Point2& b : task.moving.vertices) r = std::max(r, Rational(abs(b.x) + abs(b.y)));
+  SampleBox box;
+  bool first = true;
+  for (const StaticObject& o : task.statics)
+    for (const Point2& a : o.vertices) {
+      if (first || a.x < box.xlo) box.xlo = a.x;
+      if (first || a.x > box.xhi) box.xhi = a.x;
+      if (first || a.y < box.ylo) box.ylo = a.y;
+      if (first || a.y > box.yhi) box.yhi = a.y;
+      first = false;
+    }
+  const Rational m = r + 1;
+  box.xlo -= m, box.xhi += m, box.ylo -= m, box.yhi += m;
+  return box;
+}
+
+// The position at orientation phi where one basic contact of static object o
+// occurs exactly, and its name with k:
+//   type 1 (vertex i on edge j):  p = a_j + k (a_{j+1} - a_j) - R b_i
+//   type 2 (edge i on vertex j):  p = a_j - R b_i - k R (b_{i+1} - b_i)
+struct ContactPosition {
+  Vec p;
+  std::string how;
+};
+inline ContactPosition contact_position(const Task& task, std::size_t o, std::size_t i,
+                                        std::size_t j, const Orientation& phi, const Rational& k,
+                                        bool type1) {
+  const Polygon& B = task.moving.vertices;
+  const Polygon& A = task.statics[o].vertices;
+  const Rotation R(phi);
+  ContactPosition out;
+  if (type1) {
+    out.p = vec(A[j]) + scale(k, vec(A[(j + 1) % A.size()]) - vec(A[j])) - R(vec(B[i]));
+    out.how = contact_name('v', i, task.statics[o].name, 'e', j);
+  } else {
+    out.p = vec(A[j]) - R(vec(B[i])) - scale(k, R(vec(B[(i + 1) % B.size()]) - vec(B[i])));
+    out.how = contact_name('e', i, task.statics[o].name, 'v', j);
+  }
+  out.how += " k=" + to_string(k);
+  return out;
 }
 
 }  // namespace fineplan::testing_support

@@ -52,6 +52,7 @@
 #include <vector>
 
 #include "kernel/rational.h"
+#include "tests/support/rationals.h"
 
 namespace fineplan::testing_support {
 
@@ -163,19 +164,6 @@ inline std::string yaml_poly(const Poly& p) {
   return o.str();
 }
 
-// sqrt(q) if rational.
-inline std::optional<Rational> rsqrt(const Rational& q) {
-  Rational c = q;
-  c.canonicalize();
-  if (sgn(c) < 0 || !mpz_perfect_square_p(c.get_num_mpz_t()) ||
-      !mpz_perfect_square_p(c.get_den_mpz_t()))
-    return std::nullopt;
-  Integer n, d;
-  mpz_sqrt(n.get_mpz_t(), c.get_num_mpz_t());
-  mpz_sqrt(d.get_mpz_t(), c.get_den_mpz_t());
-  return Rational(n, d);
-}
-
 // An orientation at which moving edge g lies antiparallel to static edge d
 // (a flush edge-on-edge fit): t = (g x e) / (|g||e| + g . e) for e = -d, when
 // |g||d| is rational; else t in double (irrational), or t = inf.
@@ -201,7 +189,7 @@ inline std::vector<Flush> flushes(const Poly& B, const std::vector<Poly>& static
         const Rational gg = gx * gx + gy * gy, ee = ex * ex + ey * ey;
         const Rational cr = gx * ey - gy * ex, dt = gx * ex + gy * ey;
         Flush f{i, o, j, false, false, 0, 0};
-        if (auto len = rsqrt(gg * ee)) {
+        if (auto len = rational_sqrt(gg * ee)) {
           f.rational = true;
           const Rational den = *len + dt;
           if (sgn(den) == 0) {
