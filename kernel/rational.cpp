@@ -90,8 +90,8 @@ std::optional<Rational> parse_unsigned(std::string_view s, long limit, bool* too
   // (5003/51e-100000 has a numerator of 100004 digits): the value's own
   // numerator and denominator are held to the limit too, so that every value
   // read prints as a text that reads back (fuzz finding 5).
-  if (limit > 0 && (more_digits_than(value.get_num(), limit) ||
-                    more_digits_than(value.get_den(), limit))) {
+  if (limit > 0 &&
+      (more_digits_than(value.get_num(), limit) || more_digits_than(value.get_den(), limit))) {
     if (too_large) *too_large = true;
     return std::nullopt;
   }
