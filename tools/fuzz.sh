@@ -80,10 +80,11 @@ for h in "${harnesses[@]}"; do
   # libFuzzer exits non-zero on a finding; the artifacts below decide.
   # The dictionary is task-file text: no use to fuzz_geometry's decoded bytes.
   dict=(-dict=fuzz/task.dict)
-  # fuzz_geometry: a topology of 24 contacts takes up to about 5 s in this
-  # build (finding 4 of docs/fuzzing.md); its hang limit is 20 s.
+  # fuzz_geometry: a topology of 24 contacts takes up to about 6 s of CPU in
+  # this build (findings 4 and 7 of docs/fuzzing.md), over 30 s of wall time
+  # on a loaded machine; its hang limit is 60 s.
   hang=10
-  if [ "$h" = fuzz_geometry ]; then dict=(); hang=20; fi
+  if [ "$h" = fuzz_geometry ]; then dict=(); hang=60; fi
   build/fuzz/fuzz/"$h" -max_total_time="$seconds" -timeout="$hang" -rss_limit_mb=4096 \
     -max_len="$(max_len "$h")" "${dict[@]}" -print_final_stats=1 \
     -artifact_prefix="$artifacts/" "$work" "fuzz/corpus/$h" >"$log" 2>&1 || true
