@@ -9,7 +9,7 @@
 //   FINEPLAN_RANDOM_SEED=123 FINEPLAN_RANDOM_TASKS=1 ...     # replay task seed 123
 //   FINEPLAN_RANDOM_VERBOSE=1 ...                            # a line per task
 // Task k of a run has seed FINEPLAN_RANDOM_SEED + k (default seed 20261218;
-// default 100 tasks, about a second each, 20 under the sanitizer build). Every task file in
+// default 100 tasks, about a second each, 6 under the sanitizer build). Every task file in
 // tests/data/random_found/ (cases found earlier) is replayed first.
 //
 // Per task (parsed and validated as apps/main.cpp's load_model does; refused
@@ -447,7 +447,10 @@ std::string summary(const Totals& T, double seconds) {
 
 TEST(RandomDiff, FoundCasesThenRandomTasksAgreeWithTheReferences) {
 #ifdef __SANITIZE_ADDRESS__
-  const std::uint64_t default_tasks = 20;
+  // Under ASan + UBSan a task takes up to a minute: 20 of them passed the
+  // 900 s test timeout on a clean clone (2026-12-20). The sanitizer run checks
+  // memory and undefined behaviour; the release run checks the answers.
+  const std::uint64_t default_tasks = 6;
 #else
   const std::uint64_t default_tasks = 100;
 #endif
