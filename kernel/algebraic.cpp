@@ -100,9 +100,9 @@ struct AlgebraicReal::Impl {
   // A double interval holding the root (an irrational one), for the filter of
   // sign_at: set on first use, after refining the isolating interval.
   std::optional<std::pair<double, double>> box;
-  // defining_polynomial() of an irrational root, with the CGAL polynomial it
-  // was read from: CGAL may replace a root's polynomial by a factor when it
-  // compares roots, and then the cache is read again. Q(t*) arithmetic
+  // defining_polynomial(), with the CGAL polynomial it was read from: CGAL
+  // may replace an irrational root's polynomial by a factor when it compares
+  // roots, and then the cache is read again (a rational's b t - a is fixed). Q(t*) arithmetic
   // (RootNumber::normalize) asks for it on every operation.
   std::optional<std::pair<Polynomial, std::vector<Integer>>> defining;
 };
