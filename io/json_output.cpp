@@ -38,11 +38,11 @@ std::string degrees_decimal(const AlgebraicReal& t, int digits) {
 
 nlohmann::json orientation_json(const AlgebraicReal& t) {
   if (auto q = t.rational_value()) return orientation_json(Orientation::from_t(*q));
+  const std::vector<Integer>& p = t.defining_polynomial();
   nlohmann::json poly = nlohmann::json::array();
-  for (const Integer& c : t.defining_polynomial()) poly.push_back(c.get_str());
+  for (const Integer& c : p) poly.push_back(c.get_str());
   // A short isolating interval: decimal ends of growing precision around t,
   // accepted once t is the only root of the polynomial inside.
-  std::vector<Integer> p = t.defining_polynomial();
   Rational lo, hi;
   for (Integer scale = 10;; scale *= 10) {
     auto [l, h] = t.bounds(Rational(1, scale));
