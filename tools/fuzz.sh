@@ -6,7 +6,9 @@
 #   tools/fuzz.sh --ci                       about 30 s per harness, for CI
 #
 # New corpus entries go to build/fuzz/corpus/HARNESS (outside git), the seeds
-# are fuzz/corpus/HARNESS; crash, leak, timeout and oom inputs go to
+# are fuzz/corpus/HARNESS; --ci starts from the seeds alone (an emptied
+# build/fuzz/ci-corpus/HARNESS), since libFuzzer first runs every corpus input
+# whatever the budget, and a long run's corpus takes minutes to replay; crash, leak, timeout and oom inputs go to
 # build/fuzz/artifacts/HARNESS/. Exit status 1 when this run produced any
 # such input, 2 on a usage error.
 set -euo pipefail
@@ -14,11 +16,12 @@ cd "$(dirname "$0")/.."
 
 usage() { echo "usage: tools/fuzz.sh --minutes M [harness...] | --ci [harness...]" >&2; exit 2; }
 seconds=""
+ci=0
 harnesses=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --minutes) [ $# -ge 2 ] || usage; seconds=$(awk -v m="$2" 'BEGIN { printf "%d", m * 60 }'); shift 2 ;;
-    --ci) seconds=30; shift ;;
+    --ci) seconds=30; ci=1; shift ;;
     -h|--help) usage ;;
     fuzz_*) harnesses+=("$1"); shift ;;
     *) usage ;;
@@ -70,6 +73,10 @@ status=0
 summary=()
 for h in "${harnesses[@]}"; do
   work=build/fuzz/corpus/$h
+  if [ "$ci" = 1 ]; then
+    work=build/fuzz/ci-corpus/$h
+    rm -rf "$work"
+  fi
   artifacts=build/fuzz/artifacts/$h
   log=build/fuzz/$h.log
   mkdir -p "$work" "$artifacts"
