@@ -48,6 +48,7 @@ namespace {
 
 using namespace testing_support::brute;
 using testing_support::Fixture;
+using testing_support::holds_vertex_pair;
 
 // ---- Tests ----------------------------------------------------------------------------
 

@@ -90,9 +90,13 @@ struct Totals {
 struct TaskRun {
   std::string name, yaml;
   std::vector<std::string> failures;
+  std::vector<std::string> notes;  // printed, not failures
   void fail(const std::string& kind, const std::string& what, Totals& t) {
     ++t.mismatches[kind];
     if (failures.size() < 12) failures.push_back(kind + " " + what);
+  }
+  void note(const std::string& what) {
+    if (notes.size() < 12) notes.push_back(what);
   }
 };
 
@@ -318,10 +322,18 @@ void check_task(const Task& task, const ContactModel& model, std::uint64_t seed,
     std::vector<brute::TopoVertex> cv;
     for (const PrimaryState& s : topo.states.states) {
       if (s.dim != 0) continue;
-      if (s.order == 3)
+      if (s.order == 3) {
         cv.push_back(brute::topo_vertex(topo.sweep, s));
-      else
-        ++T.info["(c) dim-0 states of order < 3"];
+      } else if (holds_vertex_pair(model, s.contacts)) {
+        // A vertex on a vertex (fig. 2.10), as in c_vertex_brute_test.
+        ++T.info["(c) dim-0 states of order < 3, at a vertex pair"];
+      } else {
+        // Counted, not asserted: a tangency of C-surfaces (a multiple root)
+        // also makes one. Described for a closer look.
+        ++T.info["(c) dim-0 states of order < 3, elsewhere"];
+        run.note("(c) dim-0 state of order " + std::to_string(s.order) + ": " +
+                 brute::describe(model, brute::topo_vertex(topo.sweep, s)));
+      }
     }
     ++T.checks["(c) topology"];
     T.info["(c) C-vertices"] += found.size();
@@ -395,7 +407,7 @@ bool run_one(const std::string& name, const std::string& yaml, std::uint64_t see
     return false;
   }
   ++T.checked;
-  TaskRun run{name, yaml, {}};
+  TaskRun run{name, yaml, {}, {}};
   const auto t0 = Clock::now();
   const std::size_t parts_before =
       ::testing::UnitTest::GetInstance()->current_test_info()->result()->total_part_count();
@@ -410,6 +422,8 @@ bool run_one(const std::string& name, const std::string& yaml, std::uint64_t see
   if (verbose)
     std::printf("%s: %.3f s\n", name.c_str(),
                 std::chrono::duration<double>(Clock::now() - t0).count());
+  for (const std::string& n : run.notes)
+    std::cout << "[ random   ] " << name << " (seed " << seed << "): " << n << "\n";
   if (!run.failures.empty()) {
     const char* dir = std::getenv("FINEPLAN_RANDOM_OUT");
     const fs::path file = fs::path(dir ? dir : ".") / ("random_task_" + name + ".yaml");

@@ -21,6 +21,7 @@
 #include "support/fixtures.h"
 #include "support/names.h"
 #include "support/rationals.h"
+#include "support/vertex_pair.h"
 
 namespace fineplan {
 namespace {
@@ -294,26 +295,7 @@ void CEdgeCurvesPassThroughTheVerticesAndLieOnBothSurfaces(const Fixture& fixtur
 // vertex pair have rank 2 together. So: strict nesting always, order of the
 // larger >= order of the smaller, and equal orders only when the larger set
 // holds all four contacts of some vertex pair.
-bool holds_vertex_pair(const ContactModel& m, const std::vector<int>& set) {
-  for (int id : set) {
-    const BasicContact& c = m.contacts()[id];
-    if (c.type != ContactType::VertexOnEdge) continue;
-    const int na = static_cast<int>(m.task().statics[c.object].vertices.size());
-    const int nb = static_cast<int>(m.task().moving.vertices.size());
-    // The vertex pair (moving c.moving, static c.fixed): its four contacts.
-    const std::string i = std::to_string(c.moving), j = std::to_string(c.fixed);
-    const std::string ip = std::to_string((c.moving + nb - 1) % nb);
-    const std::string jp = std::to_string((c.fixed + na - 1) % na);
-    const std::string obj = m.task().statics[c.object].name;
-    int found = 0;
-    for (const std::string& name :
-         {"v" + i + "/" + obj + ".e" + j, "v" + i + "/" + obj + ".e" + jp,
-          "e" + i + "/" + obj + ".v" + j, "e" + ip + "/" + obj + ".v" + j})
-      for (int k : set) found += m.contacts()[k].name == name;
-    if (found == 4) return true;
-  }
-  return false;
-}
+using testing_support::holds_vertex_pair;
 
 void AdjacentStatesHaveDifferentOrders(const Fixture& fixture) {
   const Computed& c = computed(fixture);
