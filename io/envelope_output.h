@@ -14,9 +14,6 @@
 
 namespace fineplan {
 
-// A rational turn as {"t": "P/Q" | "inf", "deg": "DECIMAL"}.
-nlohmann::json turn_json(const Turn& t);
-
 // {"variant", "slack_requested", "sources": {...}, "contacts": [...]}; with
 // `regions` (cell_region_stats), every cell also gets its "region".
 nlohmann::json envelopes_json(const ContactModel& model, const Envelopes& env,

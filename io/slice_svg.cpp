@@ -1,50 +1,14 @@
 #include "io/slice_svg.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <functional>
 #include <map>
-#include <sstream>
 
-#include "io/json_output.h"
+#include "io/exact_json.h"
+#include "io/svg_canvas.h"
 
 namespace fineplan {
 namespace {
-
-struct View {
-  double xmin, xmax, ymin, ymax, scale, margin, width, height;
-  double X(double x) const { return margin + (x - xmin) * scale; }
-  double Y(double y) const { return margin + (ymax - y) * scale; }
-};
-
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
-}
-
-// A colour per contact set, from a palette that stays readable on white.
-std::string colour(std::size_t i) {
-  static const char* palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
-                                  "#17becf", "#8c564b", "#e377c2", "#bcbd22", "#7f7f7f"};
-  return palette[i % (sizeof palette / sizeof *palette)];
-}
 
 std::string set_name(const ContactModel& model, const std::vector<int>& ids) {
   std::string s;
@@ -91,7 +55,7 @@ std::string slice_svg(const ContactModel& model, const Slice<P>& slice, const Sv
         [](const auto& a, const auto& b) { return a.contacts.size() < b.contacts.size(); });
     at = {d(best->at.x), d(best->at.y)};
   }
-  std::vector<std::pair<double, double>> moving;
+  SvgPoints moving;
   for (const Point2& b : task.moving.vertices) {
     double bx = b.x.get_d(), by = b.y.get_d();
     moving.push_back({at.first + c * bx - s * by, at.second + s * bx + c * by});
@@ -113,10 +77,7 @@ std::string slice_svg(const ContactModel& model, const Slice<P>& slice, const Sv
   for (const auto& v : slice.vertices) grow(d(v.at.x), d(v.at.y));
   for (auto [x, y] : moving) grow(x, y);
   if (xmin > xmax) xmin = xmax = ymin = ymax = 0;
-  double span = std::max({xmax - xmin, ymax - ymin, 1e-9});
-  View view{xmin, xmax, ymin, ymax, 640.0 / span, 40, 0, 0};
-  view.width = 2 * view.margin + (xmax - xmin) * view.scale;
-  double plot_height = 2 * view.margin + (ymax - ymin) * view.scale;
+  SvgCanvas svg(xmin, ymin, xmax, ymax, 640, 40);
 
   // Legend rows: one per contact set of the edges, then the vertices.
   std::map<std::string, std::size_t> set_colour;
@@ -125,88 +86,64 @@ std::string slice_svg(const ContactModel& model, const Slice<P>& slice, const Sv
     if (!set_colour.count(name)) set_colour.emplace(name, set_colour.size());
   }
   const double row = 14;
-  double legend_height = 40 + row * (set_colour.size() + slice.vertices.size() + 2);
-  view.height = plot_height + legend_height;
-  double total_width = std::max(view.width, 720.0);
-
-  std::ostringstream out;
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(total_width) << "\" height=\""
-      << fmt(view.height) << "\" viewBox=\"0 0 " << fmt(total_width) << " " << fmt(view.height)
-      << "\" font-family=\"sans-serif\">\n";
-  out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  out << "<text x=\"10\" y=\"18\" font-size=\"14\">"
-      << escape(options.title.empty() ? "fineplan slice" : options.title) << " — phi = "
-      << escape(slice.root ? degrees_display(*slice.root, 6)
-                           : degrees_display(slice.orientation, 6))
-      << " deg (t = " << (slice.root ? "root of " : "")
-      << escape(slice.root ? poly_text(slice.root->defining_polynomial())
-                           : slice.orientation.t_string().substr(0, 40))
-      << "), " << P::name << " arithmetic"
-      << "</text>\n";
-  auto polygon = [&](const std::vector<std::pair<double, double>>& pts, const std::string& style) {
-    out << "<polygon points=\"";
-    for (auto [x, y] : pts) out << fmt(view.X(x)) << "," << fmt(view.Y(y)) << " ";
-    out << "\" " << style << "/>\n";
-  };
+  svg.footer(40 + row * static_cast<double>(set_colour.size() + slice.vertices.size() + 2), 720);
+  svg.subtitle(
+      "phi = " +
+      (slice.root ? degrees_display(*slice.root, 6) : degrees_display(slice.orientation, 6)) +
+      " deg (t = " +
+      (slice.root ? "root of " + poly_text(slice.root->defining_polynomial())
+                  : slice.orientation.t_string().substr(0, 40)) +
+      "), " + P::name + " arithmetic");
   for (const auto& obj : task.statics) {
-    std::vector<std::pair<double, double>> pts;
+    SvgPoints pts;
     for (const Point2& a : obj.vertices) pts.push_back({a.x.get_d(), a.y.get_d()});
-    polygon(pts, "fill=\"#d9d9d9\" stroke=\"#555\" stroke-width=\"1\"");
+    svg.polygon(pts, "fill:#d9d9d9;stroke:#555;stroke-width:1");
     // Static vertex numbers.
     for (std::size_t j = 0; j < pts.size(); ++j)
-      out << "<text x=\"" << fmt(view.X(pts[j].first) + 3) << "\" y=\""
-          << fmt(view.Y(pts[j].second) - 3) << "\" font-size=\"9\" fill=\"#555\">"
-          << escape(obj.name) << ".v" << j << "</text>\n";
+      svg.label(pts[j].first, pts[j].second, 3, -3, obj.name + ".v" + std::to_string(j), 9,
+                "fill:#555");
   }
-  polygon(moving, "fill=\"#fdd49e\" fill-opacity=\"0.6\" stroke=\"#b35806\" stroke-width=\"1.2\"");
+  svg.polygon(moving, "fill:#fdd49e;fill-opacity:0.6;stroke:#b35806;stroke-width:1.2");
   for (std::size_t i = 0; i < moving.size(); ++i)
-    out << "<text x=\"" << fmt(view.X(moving[i].first) + 3) << "\" y=\""
-        << fmt(view.Y(moving[i].second) + 10) << "\" font-size=\"9\" fill=\"#b35806\">v" << i
-        << "</text>\n";
-  out << "<circle cx=\"" << fmt(view.X(at.first)) << "\" cy=\"" << fmt(view.Y(at.second))
-      << "\" r=\"3\" fill=\"#b35806\"/>\n";
+    svg.label(moving[i].first, moving[i].second, 3, 10, "v" + std::to_string(i), 9, "fill:#b35806");
+  svg.dot(at.first, at.second, 3, "#b35806", "none");
   // C-obstacle boundary.
   for (const auto& e : slice.edges) {
-    std::size_t k = set_colour.at(set_name(model, e.contacts));
-    out << "<line x1=\"" << fmt(view.X(d(e.from.x))) << "\" y1=\"" << fmt(view.Y(d(e.from.y)))
-        << "\" x2=\"" << fmt(view.X(d(e.to.x))) << "\" y2=\"" << fmt(view.Y(d(e.to.y)))
-        << "\" stroke=\"" << colour(k) << "\" stroke-width=\"2.5\"><title>"
-        << escape(set_name(model, e.contacts)) << "</title></line>\n";
+    const std::string name = set_name(model, e.contacts);
+    svg.line(d(e.from.x), d(e.from.y), d(e.to.x), d(e.to.y),
+             std::string("stroke:") + svg_palette(set_colour.at(name)) + ";stroke-width:2.5", name);
   }
   for (std::size_t i = 0; i < slice.vertices.size(); ++i) {
     const auto& v = slice.vertices[i];
-    out << "<circle cx=\"" << fmt(view.X(d(v.at.x))) << "\" cy=\"" << fmt(view.Y(d(v.at.y)))
-        << "\" r=\"3.5\" fill=\"black\"><title>" << escape(set_name(model, v.contacts))
-        << "</title></circle>\n";
-    out << "<text x=\"" << fmt(view.X(d(v.at.x)) + 4) << "\" y=\"" << fmt(view.Y(d(v.at.y)) - 4)
-        << "\" font-size=\"11\" font-weight=\"bold\">V" << i << "</text>\n";
+    svg.dot(d(v.at.x), d(v.at.y), 3.5, "black", "none", set_name(model, v.contacts));
+    svg.label(d(v.at.x), d(v.at.y), 4, -4, "V" + std::to_string(i), 11, "font-weight:bold");
   }
   // Legend.
-  double y = plot_height + 10;
-  out << "<text x=\"10\" y=\"" << fmt(y) << "\" font-size=\"12\" font-weight=\"bold\">"
-      << "C-obstacle boundary edges by contact set (moving part drawn at (" << fmt(at.first) << ", "
-      << fmt(at.second) << "))</text>\n";
+  double y = 10;
+  svg.footer_text(10, y,
+                  "C-obstacle boundary edges by contact set (moving part drawn at (" +
+                      svg_number(at.first) + ", " + svg_number(at.second) + "))",
+                  12, "font-weight:bold");
   std::vector<std::pair<std::size_t, std::string>> rows;
   for (const auto& [name, k] : set_colour) rows.push_back({k, name});
   std::sort(rows.begin(), rows.end());
   for (const auto& [k, name] : rows) {
     y += row;
-    out << "<line x1=\"10\" y1=\"" << fmt(y - 4) << "\" x2=\"40\" y2=\"" << fmt(y - 4)
-        << "\" stroke=\"" << colour(k) << "\" stroke-width=\"3\"/>";
-    out << "<text x=\"46\" y=\"" << fmt(y) << "\" font-size=\"11\">{" << escape(name)
-        << "}</text>\n";
+    svg.footer_line(10, y - 4, 40, y - 4,
+                    std::string("stroke:") + svg_palette(k) + ";stroke-width:3");
+    svg.footer_text(46, y, "{" + name + "}", 11);
   }
   y += row * 1.5;
-  out << "<text x=\"10\" y=\"" << fmt(y) << "\" font-size=\"12\" font-weight=\"bold\">"
-      << "Vertices</text>\n";
+  svg.footer_text(10, y, "Vertices", 12, "font-weight:bold");
   for (std::size_t i = 0; i < slice.vertices.size(); ++i) {
     y += row;
     const auto& v = slice.vertices[i];
-    out << "<text x=\"10\" y=\"" << fmt(y) << "\" font-size=\"11\">V" << i << " (" << fmt(d(v.at.x))
-        << ", " << fmt(d(v.at.y)) << "): {" << escape(set_name(model, v.contacts)) << "}</text>\n";
+    svg.footer_text(10, y,
+                    "V" + std::to_string(i) + " (" + svg_number(d(v.at.x)) + ", " +
+                        svg_number(d(v.at.y)) + "): {" + set_name(model, v.contacts) + "}",
+                    11);
   }
-  out << "</svg>\n";
-  return out.str();
+  return svg.str(options.title.empty() ? "fineplan slice" : options.title);
 }
 
 template std::string slice_svg<ExactPolicy>(const ContactModel&, const Slice<ExactPolicy>&,

@@ -20,19 +20,12 @@ Pt<FT> midpoint(const Pt<FT>& a, const Pt<FT>& b) {
   return {(a.x + b.x) / 2, (a.y + b.y) / 2};
 }
 
-std::string decimal_of(const Rational& v) {
-  return to_decimal(v);
-}
-std::string decimal_of(const RootNumber& v) {
-  return v.to_decimal();
-}
-
 template <class FT>
 nlohmann::json sample_json(const Pt<FT>& p, nlohmann::json orientation) {
   return {{"x", coordinate_json(p.x)},
           {"y", coordinate_json(p.y)},
-          {"x_decimal", decimal_of(p.x)},
-          {"y_decimal", decimal_of(p.y)},
+          {"x_decimal", coordinate_decimal(p.x)},
+          {"y_decimal", coordinate_decimal(p.y)},
           {"orientation", std::move(orientation)}};
 }
 
@@ -43,16 +36,6 @@ int dim_count(const Topology& topo, int dim) {
 }
 
 }  // namespace
-
-nlohmann::json orientation_json(const OrientationValue& v, bool minus_infinity) {
-  if (v.infinite) {
-    nlohmann::json j = orientation_json(Orientation::infinity());
-    if (minus_infinity) j["deg"] = "-180";
-    return j;
-  }
-  if (auto q = v.t.rational_value()) return orientation_json(Orientation::from_t(*q));
-  return orientation_json(v.t);
-}
 
 nlohmann::json state_json(const ContactModel& model, const Topology& topo, int id) {
   const PrimaryState& s = topo.states.states[id];

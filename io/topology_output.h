@@ -10,10 +10,6 @@
 
 namespace fineplan {
 
-// An orientation of the sweep in the INTERFACE §3 form; minus_infinity: the
-// lower end of the cell that wraps through phi = 180 deg ("deg": "-180").
-nlohmann::json orientation_json(const OrientationValue& v, bool minus_infinity = false);
-
 // {"critical_orientations": [{"t", "deg", "kinds", "causes", "slice"}],
 //  "cells": [{"interval": [O1, O2], "sample": O, "slice": SLICE}],
 //  "states": [{"id", "contacts", "order", "dim", "orientations": [O1, O2],

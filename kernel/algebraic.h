@@ -75,6 +75,14 @@ class AlgebraicReal {
   // rational (fineplan::to_decimal), otherwise truncated toward zero after
   // digits + 2 significant digits, each of which is certified.
   std::string to_decimal(int digits = 32) const;
+  // The orientation phi = 2 atan(t) of this t in degrees, with at least
+  // `digits` certified significant digits (as Orientation::degrees_decimal;
+  // kernel/degrees.cpp).
+  std::string degrees_decimal(int digits = 32) const;
+  // A short isolating interval for people and files (INTERFACE §3): decimal
+  // ends lo < hi, 10^-k apart for the least k that isolates this number as
+  // the only root of defining_polynomial() in (lo, hi) (kernel/degrees.cpp).
+  std::pair<Rational, Rational> decimal_isolating_interval() const;
 
   friend bool operator==(const AlgebraicReal& a, const AlgebraicReal& b) {
     return a.compare(b) == 0;

@@ -1,7 +1,10 @@
 // Orientation <-> degrees (DESIGN §2, INTERFACE §3-4), with MPFR through
-// kernel/certified.h.
+// kernel/certified.h; the degrees and the short isolating interval of an
+// algebraic t (the critical orientations of the sweep).
 #include <algorithm>
+#include <stdexcept>
 
+#include "kernel/algebraic.h"
 #include "kernel/certified.h"
 #include "kernel/orientation.h"
 
@@ -60,6 +63,48 @@ std::string Orientation::degrees_decimal(int digits) const {
     RationalBounds half = atan2_degrees_bounds(Rational(u_), Rational(w_), slack);
     if (auto s = common_decimal(Rational(2 * half.lo), Rational(2 * half.hi), digits)) return *s;
     slack /= Rational(Integer(1) << 32);
+  }
+}
+
+std::string AlgebraicReal::degrees_decimal(int digits) const {
+  if (auto q = rational_value()) return Orientation::from_t(*q).degrees_decimal(digits);
+  // phi = 2 atan(t) is increasing in t: bounds of t give bounds of phi.
+  Rational width(1, Integer(1) << 40);
+  for (int round = 0; round < 40; ++round) {
+    auto [lo, hi] = bounds(width);
+    Rational dlo = 2 * atan2_degrees_bounds(lo, 1, width).lo;
+    Rational dhi = 2 * atan2_degrees_bounds(hi, 1, width).hi;
+    if (sgn(dlo) == sgn(dhi)) {
+      if (auto common = common_decimal(dlo, dhi, digits)) return *common;
+      std::string a = fineplan::to_decimal(dlo, digits);
+      // phi may be a decimal itself (t = tan(15 deg) = 2 - sqrt(3) is phi = 30
+      // deg): the truncations of the two bounds then differ forever. Once the
+      // bounds are 10^-(digits + 2) apart relatively, either one has `digits`
+      // correct significant digits; the lower one is written.
+      Rational gap = (dhi - dlo) * Rational(Integer(10) * 10);
+      Rational scale = abs(dlo);
+      for (int i = 0; i < digits; ++i) gap *= 10;
+      if (gap <= scale) return a;
+    }
+    width /= Integer(1) << 40;
+  }
+  throw std::runtime_error("AlgebraicReal::degrees_decimal: no convergence");
+}
+
+std::pair<Rational, Rational> AlgebraicReal::decimal_isolating_interval() const {
+  const std::vector<Integer>& p = defining_polynomial();
+  // Decimal ends of growing precision around t, accepted once t is the only
+  // root of the polynomial inside.
+  for (Integer scale = 10;; scale *= 10) {
+    auto [l, h] = bounds(Rational(1, scale));
+    Integer fl, ch;
+    Rational ls = l * scale, hs = h * scale;
+    mpz_fdiv_q(fl.get_mpz_t(), ls.get_num_mpz_t(), ls.get_den_mpz_t());
+    mpz_cdiv_q(ch.get_mpz_t(), hs.get_num_mpz_t(), hs.get_den_mpz_t());
+    Rational lo(fl - 1, scale), hi(ch + 1, scale);
+    lo.canonicalize();
+    hi.canonicalize();
+    if (real_roots_in(p, lo, hi).size() == 1 && compare(lo) > 0 && compare(hi) < 0) return {lo, hi};
   }
 }
 

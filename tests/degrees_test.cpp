@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "kernel/algebraic.h"
 #include "kernel/orientation.h"
 #include "tests/support/mpfr_helpers.h"
 #include "tests/support/rationals.h"
@@ -251,6 +252,101 @@ TEST(DegreesTest, RoundTrip) {
     EXPECT_LT(abs(Rational(back - d)), Rational(2) * pow10_inv(28)) << to_string(d);
     // And the exact orientation parses back to itself.
     EXPECT_EQ(Orientation::from_degrees(d), *parse_orientation(to_decimal(d, 40)));
+  }
+}
+
+// AlgebraicReal::degrees_decimal of t = sqrt(c) (the positive root of t^2 - c),
+// against 2 atan(sqrt(c)) deg computed by MPFR at 3000 bits with outward
+// rounding (sqrt and atan increasing), and the rational case against
+// Orientation::degrees_decimal.
+TEST(DegreesTest, AlgebraicDecimalCertified) {
+  std::mt19937_64 rng(11);
+  int irrational = 0;
+  for (int i = 0; i < 60; ++i) {
+    const Rational c = random_fraction(rng, 1000000, 0, 1000);
+    if (c == 0) continue;
+    const std::vector<Rational> poly = {-c, 0, 1};
+    const std::vector<AlgebraicReal> roots = AlgebraicReal::real_roots(poly);
+    ASSERT_EQ(roots.size(), 2u);
+    const AlgebraicReal& t = roots[1];
+    if (auto r = t.rational_value()) {
+      EXPECT_EQ(t.degrees_decimal(32), Orientation::from_t(*r).degrees_decimal(32));
+      continue;
+    }
+    ++irrational;
+    Big lo, hi, pi_lo, pi_hi;
+    mpfr_set_q(lo.v, c.get_mpq_t(), MPFR_RNDD);
+    mpfr_sqrt(lo.v, lo.v, MPFR_RNDD);
+    mpfr_atan(lo.v, lo.v, MPFR_RNDD);
+    mpfr_set_q(hi.v, c.get_mpq_t(), MPFR_RNDU);
+    mpfr_sqrt(hi.v, hi.v, MPFR_RNDU);
+    mpfr_atan(hi.v, hi.v, MPFR_RNDU);
+    mpfr_const_pi(pi_lo.v, MPFR_RNDD);
+    mpfr_const_pi(pi_hi.v, MPFR_RNDU);
+    // phi = 360 atan(t) / pi > 0.
+    mpfr_mul_ui(lo.v, lo.v, 360, MPFR_RNDD);
+    mpfr_div(lo.v, lo.v, pi_hi.v, MPFR_RNDD);
+    mpfr_mul_ui(hi.v, hi.v, 360, MPFR_RNDU);
+    mpfr_div(hi.v, hi.v, pi_lo.v, MPFR_RNDU);
+    // degrees_decimal's contract for an algebraic t (kernel/algebraic.h): at
+    // least `digits` correct significant digits. The decimal is the
+    // truncation of the enclosure's common digits, or, when they do not
+    // settle (a decimal angle), of its lower end once the enclosure is
+    // 10^-(digits + 2) wide relatively: within 2 10^-(digits + 1) of phi
+    // relatively either way.
+    const Rational phi_lo = to_q(lo.v), phi_hi = to_q(hi.v);
+    for (int digits : {5, 32, 50}) {
+      const auto d = parse_rational(t.degrees_decimal(digits));
+      ASSERT_TRUE(d);
+      const Rational tol = 2 * phi_lo * pow10_inv(digits + 1);
+      EXPECT_LE(abs(Rational(*d - phi_lo)), tol) << t.degrees_decimal(digits);
+      EXPECT_LE(abs(Rational(*d - phi_hi)), tol) << t.degrees_decimal(digits);
+    }
+    // The negative root: phi is odd in t.
+    const std::string neg = roots[0].degrees_decimal(32), pos = t.degrees_decimal(32);
+    ASSERT_EQ(neg.front(), '-');
+    EXPECT_EQ(neg.substr(1), pos);
+  }
+  EXPECT_GT(irrational, 40);
+}
+
+// phi may be a decimal: t = tan(15 deg) = 2 - sqrt(3) and tan(75 deg) = 2 +
+// sqrt(3), the roots of t^2 - 4 t + 1, are phi = 30 and 150 deg. The written
+// decimal is within one unit of the 32nd significant digit.
+TEST(DegreesTest, AlgebraicDecimalOfADecimalAngle) {
+  const std::vector<AlgebraicReal> roots =
+      AlgebraicReal::real_roots(std::vector<Integer>{1, -4, 1});
+  ASSERT_EQ(roots.size(), 2u);
+  const Rational expected[2] = {30, 150};
+  for (int k = 0; k < 2; ++k) {
+    const auto d = parse_rational(roots[k].degrees_decimal(32));
+    ASSERT_TRUE(d);
+    EXPECT_LE(abs(Rational(*d - expected[k])), Rational(expected[k] * pow10_inv(31)))
+        << roots[k].degrees_decimal(32);
+  }
+}
+
+// The short isolating interval of INTERFACE §3: decimal ends around sqrt(c),
+// the only root of t^2 - c inside (lo^2 < c < hi^2 and lo > 0 > -sqrt(c)), and
+// short: ends of the grid 10^-k that bounds of width 10^-k widened by a grid
+// step each side give, so hi - lo <= 5 10^-k, where 10^k is at least the least
+// power of ten the ends' denominators divide.
+TEST(DegreesTest, DecimalIsolatingInterval) {
+  std::mt19937_64 rng(12);
+  for (int i = 0; i < 40; ++i) {
+    const Rational c = random_fraction(rng, 100000, 0, 100) + 1;
+    const AlgebraicReal t = AlgebraicReal::real_roots(std::vector<Rational>{-c, 0, 1})[1];
+    if (t.is_rational()) continue;
+    const auto [lo, hi] = t.decimal_isolating_interval();
+    EXPECT_GT(lo, 0);
+    EXPECT_LT(Rational(lo * lo), c);
+    EXPECT_GT(Rational(hi * hi), c);
+    const Integer den = lcm(lo.get_den(), hi.get_den());
+    Integer ten = 1;
+    while (ten % den != 0 && ten < den * den * 1000) ten *= 10;
+    ASSERT_EQ(ten % den, 0) << to_string(lo) << " " << to_string(hi);  // decimal ends
+    EXPECT_LE(Rational(hi - lo), Rational(5, ten));
+    EXPECT_EQ(AlgebraicReal::from_isolating_interval(t.defining_polynomial(), lo, hi), t);
   }
 }
 

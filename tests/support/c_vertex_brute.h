@@ -519,5 +519,4 @@ inline std::string describe(const ContactModel& m, const TopoVertex& v) {
   return o.str();
 }
 
-
 }  // namespace fineplan::testing_support::brute
