@@ -192,20 +192,19 @@ enum class BoundaryVerdict { EntersInterior, OnBoundary, Mixed };
 // int q, else whether all of bd p lies on bd q.
 BoundaryVerdict classify_boundary(const Polygon& p, const Polygon& q) {
   bool all_on_boundary = true;
+  // A point of bd p inside q decides at once; one outside q means that not
+  // all of bd p is on bd q.
+  auto inside = [&](const Point2& x) {
+    const PointInPolygon where = locate(x, q);
+    if (where == PointInPolygon::Outside) all_on_boundary = false;
+    return where == PointInPolygon::Inside;
+  };
   const std::size_t n = p.size();
   std::vector<Rational> splits;
   for (std::size_t k = 0; k < n; ++k) {
     const Point2& a = p[k];
     const Point2& b = vertex(p, k + 1);
-    switch (locate(a, q)) {
-      case PointInPolygon::Inside:
-        return BoundaryVerdict::EntersInterior;
-      case PointInPolygon::Outside:
-        all_on_boundary = false;
-        break;
-      case PointInPolygon::Boundary:
-        break;
-    }
+    if (inside(a)) return BoundaryVerdict::EntersInterior;
     // Parameters in (0, 1) of the vertices of q on the open edge (a, b).
     const Rational length2 = squared_distance(a, b);
     splits.assign({Rational(0), Rational(1)});
@@ -218,15 +217,7 @@ BoundaryVerdict classify_boundary(const Polygon& p, const Polygon& q) {
     for (std::size_t s = 0; s + 1 < splits.size(); ++s) {
       const Rational t = (splits[s] + splits[s + 1]) / 2;
       const Point2 mid{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
-      switch (locate(mid, q)) {
-        case PointInPolygon::Inside:
-          return BoundaryVerdict::EntersInterior;
-        case PointInPolygon::Outside:
-          all_on_boundary = false;
-          break;
-        case PointInPolygon::Boundary:
-          break;
-      }
+      if (inside(mid)) return BoundaryVerdict::EntersInterior;
     }
   }
   return all_on_boundary ? BoundaryVerdict::OnBoundary : BoundaryVerdict::Mixed;
