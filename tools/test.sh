@@ -23,12 +23,20 @@ configure_build() {
   cmake --preset "$1" >/dev/null
   cmake --build --preset "$1" -j"$(nproc)"
 }
+# The random differential test's counts (tests/random_diff_test.cpp): ctest
+# keeps a passing test's output only in its log.
+random_counts() {
+  grep -h '^\[ random   \]' "build/$1/Testing/Temporary/LastTest.log" 2>/dev/null ||
+    echo "(no random differential counts in build/$1)"
+}
 stage "dependencies" tools/deps.sh --dev
 stage "layering" tools/check-layers.sh
 stage "release build" configure_build release
 stage "release tests" ctest --preset release -j"$(nproc)"
+random_counts release
 stage "sanitizer build" configure_build debug
 stage "sanitizer tests" ctest --preset debug -j"$(nproc)"
+random_counts debug
 stage "format and tidy" tools/check-format.sh
 stage "fuzzing (30 s a harness)" tools/fuzz.sh --ci
 echo "== fineplan test stages:"
