@@ -468,16 +468,22 @@ void Figures::partitions() {
   }
   if (x0 <= x1) {
     const double pad = 0.05 * std::max(x1 - x0, y1 - y0) + 1;
+    // Every cut at phi (CcI) in its colour, then the nominal slice edges;
+    // returns how many contacts' cuts were drawn.
+    auto draw_partition = [&](SvgCanvas& canvas, double opacity, const std::string& edge_width) {
+      std::size_t drawn = 0;
+      for (int id : model.by_name()) {
+        const ContactEnvelope& e = env.contacts[static_cast<std::size_t>(id)];
+        if (!orientation_in_envelope(e, t)) continue;
+        draw_cut(canvas, model, e, phi, svg_palette(drawn++), opacity);
+      }
+      for (const auto& ed : slice.edges)
+        canvas.line(ed.from.x.get_d(), ed.from.y.get_d(), ed.to.x.get_d(), ed.to.y.get_d(),
+                    "stroke:black;stroke-width:" + edge_width);
+      return drawn;
+    };
     SvgCanvas svg(x0 - pad, y0 - pad, x1 + pad, y1 + pad);
-    std::size_t k = 0;
-    for (int id : model.by_name()) {
-      const ContactEnvelope& e = env.contacts[static_cast<std::size_t>(id)];
-      if (!orientation_in_envelope(e, t)) continue;
-      draw_cut(svg, model, e, phi, svg_palette(k++), 0.5);
-    }
-    for (const auto& ed : slice.edges)
-      svg.line(ed.from.x.get_d(), ed.from.y.get_d(), ed.to.x.get_d(), ed.to.y.get_d(),
-               "stroke:black;stroke-width:0.8");
+    const std::size_t k = draw_partition(svg, 0.5, "0.8");
     svg.subtitle("coloured: CcI (" + std::to_string(k) +
                  " contacts' CUl); black: the nominal C-obstacle boundary (Ci inside, Cl outside)");
     // Around the configuration: the exact partition at grid points.
@@ -485,15 +491,7 @@ void Figures::partitions() {
         6 * (eps + std::sqrt(env.contacts.empty() ? 0.0 : env.contacts[0].h2_max.get_d()) * E) +
         0.5;
     SvgCanvas zoom(px - half, py - half, px + half, py + half);
-    std::size_t kk = 0;
-    for (int id : model.by_name()) {
-      const ContactEnvelope& e = env.contacts[static_cast<std::size_t>(id)];
-      if (!orientation_in_envelope(e, t)) continue;
-      draw_cut(zoom, model, e, phi, svg_palette(kk++), 0.3);
-    }
-    for (const auto& ed : slice.edges)
-      zoom.line(ed.from.x.get_d(), ed.from.y.get_d(), ed.to.x.get_d(), ed.to.y.get_d(),
-                "stroke:black;stroke-width:1");
+    draw_partition(zoom, 0.3, "1");
     const int n = 31;
     int counts[3] = {0, 0, 0};
     for (int ix = 0; ix < n; ++ix) {
