@@ -32,8 +32,8 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
-# Eigen (header-only): the companion-matrix root finder of the float topology
-# (cspace/float_topology.cpp).
+# Eigen (header-only): the companion-matrix root finder of the float build
+# (FloatArithmetic, cspace/arithmetic.cpp).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 if(FINEPLAN_SANITIZE)

@@ -1,7 +1,7 @@
 // fineplan_topology_bench: the contact-space topology over the orientation
 // window, exact (critical_orientations + sweep + primary_states) against float
-// (float_topology), in one run, on fixtures of growing size (issue 3,
-// DESIGN §9, bench/RESULTS.md "Topology over orientation").
+// (float_topology: the same code over FloatArithmetic), in one run, on fixtures of growing size
+// (issue 3, DESIGN §9, bench/RESULTS.md "Topology over orientation").
 //
 //   fineplan_topology_bench [--all] [--repeat K] [--only NAME] [benchmark flags]
 //       Google Benchmark: topology_exact/NAME (one iteration) and
@@ -25,7 +25,7 @@
 // parallel_candidates + triple_candidates, pruned by applicability / box /
 // enclosure, root isolations, real events, isolations per real event), the
 // interval filter's successes and exact fallbacks during the exact run
-// (kernel/filter.h, reset before it), the float search's root solves, states
+// (kernel/filter.h, reset before it), the float search's root isolations, states
 // of both, and compare_topologies' disagreements.
 #include <benchmark/benchmark.h>
 
@@ -53,9 +53,9 @@
 #include "bench/ngon_task.h"
 #include "cspace/contact_model.h"
 #include "cspace/critical_orientations.h"
-#include "cspace/float_topology.h"
 #include "cspace/primary_states.h"
 #include "cspace/sweep.h"
+#include "cspace/topology_diff.h"
 #include "kernel/predicate.h"
 #include "kernel/task.h"
 
@@ -169,7 +169,7 @@ void bench_float(benchmark::State& state, const ContactModel* model, Row* row) {
     row->topo = float_topology(*model);
     row->float_s = std::min(row->float_s, cpu_seconds() - t0);
   }
-  state.counters["root_solves"] = static_cast<double>(row->topo.stats.root_solves);
+  state.counters["float_isolations"] = static_cast<double>(row->topo.stats.root_isolations);
   state.counters["states"] = static_cast<double>(row->topo.states.size());
 }
 
@@ -219,8 +219,9 @@ int main(int argc, char** argv) {
   std::printf(
       "\n| fixture | contacts | exact s | float s | exact/float | candidates | pruned appl. / box "
       "/ "
-      "encl. | root isolations | real events | isol./real | filter ok / fallbacks | float root "
-      "solves | events ex./fl. | states ex./fl. | float disagreements (ev. mis/ext, st. mis/ext, "
+      "encl. | root isolations | real events | isol./real | filter ok / fallbacks | float "
+      "isolations | events ex./fl. | states ex./fl. | float disagreements (ev. mis/ext, st. "
+      "mis/ext, "
       "CV mis/ext/moved) |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---|---:|---:|---:|---|---:|---|---|---|\n");
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -240,9 +241,9 @@ int main(int argc, char** argv) {
             ? static_cast<double>(st.root_isolations) / static_cast<double>(st.real_events)
             : 0.0,
         static_cast<unsigned long long>(r.filter.filtered),
-        static_cast<unsigned long long>(r.filter.exact), r.topo.stats.root_solves, d.exact_events,
-        d.float_events, d.exact_states, d.float_states, d.events_missing, d.events_extra,
-        d.states_missing, d.states_extra, d.c_vertices_missing, d.c_vertices_extra,
+        static_cast<unsigned long long>(r.filter.exact), r.topo.stats.root_isolations,
+        d.exact_events, d.float_events, d.exact_states, d.float_states, d.events_missing,
+        d.events_extra, d.states_missing, d.states_extra, d.c_vertices_missing, d.c_vertices_extra,
         d.c_vertices_moved);
     for (const std::string& line : d.details)
       std::fprintf(stderr, "  [%s] %s\n", name.c_str(), line.c_str());

@@ -131,20 +131,6 @@
 
 namespace fineplan {
 
-OrientationValue OrientationValue::of(const Orientation& o) {
-  if (o.is_infinite()) return at_infinity();
-  return {false, AlgebraicReal(o.t())};
-}
-
-std::string OrientationValue::to_string(int digits) const {
-  return infinite ? std::string("inf") : t.to_decimal(digits);
-}
-
-int compare(const OrientationValue& a, const OrientationValue& b) {
-  if (a.infinite || b.infinite) return static_cast<int>(a.infinite) - static_cast<int>(b.infinite);
-  return a.t.compare(b.t);
-}
-
 const char* to_string(EventKind k) {
   switch (k) {
     case EventKind::Parallel:
@@ -160,185 +146,19 @@ const char* to_string(EventKind k) {
   }
   return "?";
 }
-
 namespace {
 
-using Poly = std::vector<Rational>;
+// ---- Numbers that do not depend on the arithmetic -----------------------------
 
-Poly add(Poly a, const Poly& b) {
-  if (a.size() < b.size()) a.resize(b.size());
-  for (std::size_t i = 0; i < b.size(); ++i) a[i] += b[i];
-  return a;
-}
-Poly sub(Poly a, const Poly& b) {
-  if (a.size() < b.size()) a.resize(b.size());
-  for (std::size_t i = 0; i < b.size(); ++i) a[i] -= b[i];
-  return a;
-}
-Poly mul(const Poly& a, const Poly& b) {
-  if (a.empty() || b.empty()) return {};
-  Poly r(a.size() + b.size() - 1);
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
-  return r;
-}
-Poly scaled(Poly a, const Rational& k) {
-  for (Rational& c : a) c *= k;
-  return a;
-}
-bool is_zero(const Poly& p) {
-  return std::all_of(p.begin(), p.end(), [](const Rational& c) { return sgn(c) == 0; });
-}
-const Poly& one_plus_t2() {
-  static const Poly p{1, 0, 1};
-  return p;
-}
-
-// (1 + t^2)(k0 + cos k1 + sin k2) with cos = (1-t^2)/(1+t^2), sin = 2t/(1+t^2).
-Poly quad(const std::array<Rational, 3>& k) {
-  return {k[0] + k[1], 2 * k[2], k[0] - k[1]};
-}
-
-// (1 + t^2) times the coefficients of a form's line at t.
-struct QLine {
-  Poly a, b, c;
-};
-QLine qline(const TrigAffine<Rational>& f) {
-  return {quad(f.ax), quad(f.ay), quad(f.b)};
-}
-Poly cross(const QLine& p, const QLine& q) {
-  return sub(mul(p.a, q.b), mul(q.a, p.b));
-}
-Poly det3(const QLine& l1, const QLine& l2, const QLine& l3) {
-  Poly m1 = sub(mul(l2.b, l3.c), mul(l3.b, l2.c));
-  Poly m2 = sub(mul(l2.a, l3.c), mul(l3.a, l2.c));
-  Poly m3 = sub(mul(l2.a, l3.b), mul(l3.a, l2.b));
-  return add(sub(mul(l1.a, m1), mul(l1.b, m2)), mul(l1.c, m3));
-}
-
-// (1 + t^2)^2 f(a - R b): (1 + t^2)(a - R b) = (ax (1+t^2) - (1-t^2) bx + 2t by,
-// ay (1+t^2) - 2t bx - (1-t^2) by).
-Poly form_at_vertex_pair(const TrigAffine<Rational>& f, const Point2& a, const Point2& b) {
-  Poly px{a.x - b.x, 2 * b.y, a.x + b.x};
-  Poly py{a.y - b.y, -2 * b.x, a.y + b.y};
-  return add(add(mul(quad(f.ax), px), mul(quad(f.ay), py)), mul(quad(f.b), one_plus_t2()));
-}
-
-Rational abs_q(const Rational& q) {
-  return sgn(q) < 0 ? Rational(-q) : q;
-}
-
-// Every real root of a nonzero p has |t| < 1 + max |p_i / p_d| (Cauchy).
-Rational cauchy_bound(const Poly& p) {
-  std::size_t d = p.size();
-  while (d > 0 && sgn(p[d - 1]) == 0) --d;
-  Rational m(0);
-  for (std::size_t i = 0; i + 1 < d; ++i) m = std::max(m, abs_q(p[i] / p[d - 1]));
-  return m + 1;
+const Rational& end_width() {
+  static const Rational w(Integer(1), Integer(1) << 40);
+  return w;
 }
 
 Integer floor_q(const Rational& q) {
   Integer r;
   mpz_fdiv_q(r.get_mpz_t(), q.get_num_mpz_t(), q.get_den_mpz_t());
   return r;
-}
-
-// ---- Exact interval arithmetic on polynomials (pruning rule C) ----------------
-
-struct QInterval {
-  Rational lo, hi;
-};
-QInterval operator*(const QInterval& a, const QInterval& b) {
-  Rational p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
-  return {*std::min_element(p, p + 4), *std::max_element(p, p + 4)};
-}
-// The natural interval extension of p by Horner's rule: contains p(x) for
-// every x in the interval (each operation encloses its exact range).
-QInterval horner(const Poly& p, const QInterval& x) {
-  QInterval v{0, 0};
-  for (auto it = p.rbegin(); it != p.rend(); ++it) {
-    v = v * x;
-    v.lo += *it;
-    v.hi += *it;
-  }
-  return v;
-}
-Rational evaluate(const Poly& p, const Rational& x) {
-  Rational v(0);
-  for (auto it = p.rbegin(); it != p.rend(); ++it) v = v * x + *it;
-  return v;
-}
-Poly derivative(const Poly& p) {
-  Poly d;
-  for (std::size_t i = 1; i < p.size(); ++i) d.push_back(p[i] * static_cast<long>(i));
-  return d;
-}
-Poly trimmed(Poly p) {
-  while (!p.empty() && sgn(p.back()) == 0) p.pop_back();
-  return p;
-}
-// Does p certainly not vanish on [lo, hi]? Two enclosures of p's range, each
-// containing p(t) for every t there: Horner's, and the mean-value form
-// p(m) + p'([lo, hi]) ([lo, hi] - m) (p(t) = p(m) + p'(xi)(t - m) for some xi
-// between m and t). Either excluding 0 proves there is no root.
-bool nonzero_on(const Poly& p, const Rational& lo, const Rational& hi) {
-  const QInterval x{lo, hi};
-  const QInterval h = horner(p, x);
-  if (sgn(h.lo) > 0 || sgn(h.hi) < 0) return true;
-  const Rational m = (lo + hi) / 2, r = (hi - lo) / 2;
-  const Rational pm = evaluate(p, m);
-  const QInterval d = horner(derivative(p), x);
-  const Rational bound = std::max(abs_q(d.lo), abs_q(d.hi)) * r;
-  return abs_q(pm) > bound;
-}
-// The same on [lo, +inf) (lo > 0) or (-inf, hi] (hi < 0): with s = 1/t the
-// reversed polynomial s^d p(1/s) vanishes at s iff p does at t = 1/s.
-bool nonzero_beyond(const Poly& p, const Rational& end) {
-  Poly rev(p.rbegin(), p.rend());
-  const Rational s = 1 / end;
-  return sgn(s) > 0 ? nonzero_on(rev, 0, s) : nonzero_on(rev, s, 0);
-}
-// p / d, d dividing p exactly.
-Poly divide_exactly(Poly p, const Poly& d) {
-  p = trimmed(std::move(p));
-  const Poly dd = trimmed(d);
-  if (p.size() < dd.size()) return p;
-  Poly q(p.size() - dd.size() + 1);
-  for (std::size_t k = q.size(); k-- > 0;) {
-    q[k] = p[k + dd.size() - 1] / dd.back();
-    for (std::size_t i = 0; i < dd.size(); ++i) p[k + i] -= q[k] * dd[i];
-  }
-  return q;
-}
-
-// An end of a t-range: -inf, a finite real algebraic number, or +inf.
-struct End {
-  int inf = 0;  // -1, 0, +1
-  AlgebraicReal t;
-  static End finite(AlgebraicReal v) { return {0, std::move(v)}; }
-};
-// sign(r - e)
-int cmp_end(const AlgebraicReal& r, const End& e) {
-  if (e.inf != 0) return -e.inf;
-  return r.compare(e.t);
-}
-int cmp_ends(const End& a, const End& b) {
-  if (a.inf != 0 || b.inf != 0) return a.inf == b.inf ? 0 : (a.inf < b.inf ? -1 : 1);
-  return a.t.compare(b.t);
-}
-
-const Rational& end_width() {
-  static const Rational w(Integer(1), Integer(1) << 40);
-  return w;
-}
-// Rational outer bounds of an end (nullopt: infinite).
-std::optional<Rational> lower_bound_of(const End& e) {
-  if (e.inf != 0) return std::nullopt;
-  return e.t.bounds(end_width()).first;
-}
-std::optional<Rational> upper_bound_of(const End& e) {
-  if (e.inf != 0) return std::nullopt;
-  return e.t.bounds(end_width()).second;
 }
 
 // The grid splitting sub-intervals into pieces: t = tan(5k deg) (rationals
@@ -353,26 +173,12 @@ const std::vector<Rational>& grid() {
   return g;
 }
 
-// Exact enclosures of cos and sin over t in [lo, hi] (nullopt: infinite
-// ends), as outward intervals. cos = (1-t^2)/(1+t^2) is even and decreasing
-// in |t| (-1 at infinity); sin = 2t/(1+t^2) increases on [-1, 1] and
-// decreases outside (0 at infinity): the extremes are at the ends, at t = 0
-// for cos, at t = +-1 for sin.
-std::pair<Interval, Interval> trig_enclosure(const std::optional<Rational>& lo,
-                                             const std::optional<Rational>& hi) {
-  auto cos_of = [](const Rational& t) { return Rational((1 - t * t) / (1 + t * t)); };
-  auto sin_of = [](const Rational& t) { return Rational(2 * t / (1 + t * t)); };
-  auto contains = [&](const Rational& v) { return (!lo || *lo <= v) && (!hi || v <= *hi); };
-  Rational cmax = contains(0) ? Rational(1) : (hi && *hi < 0 ? cos_of(*hi) : cos_of(*lo));
-  Rational cmin = (!lo || !hi) ? Rational(-1) : std::min(cos_of(*lo), cos_of(*hi));
-  std::vector<Rational> s;
-  s.push_back(lo ? sin_of(*lo) : Rational(0));
-  s.push_back(hi ? sin_of(*hi) : Rational(0));
-  if (contains(1)) s.emplace_back(1);
-  if (contains(-1)) s.emplace_back(-1);
-  auto [smin, smax] = std::minmax_element(s.begin(), s.end());
-  return {Interval(to_interval(cmin).inf(), to_interval(cmax).sup()),
-          Interval(to_interval(*smin).inf(), to_interval(*smax).sup())};
+// The float build's boxes: the double widened by 1e-9 max(1, |v|) (its
+// values are not exact, so neither are its boxes; docs/decisions/0007).
+using fineplan::to_interval;  // of a Rational (backend/interval.h)
+Interval to_interval(const ScaledDouble& v) {
+  const double m = 1e-9 * std::max(1.0, std::abs(v.v));
+  return Interval(v.v - m, v.v + m);
 }
 
 // An interval box (rule B). Its bounds come from bounds_of(), so they are
@@ -387,45 +193,267 @@ struct Box {
   }
 };
 
-OrientationValue finite(const AlgebraicReal& t) {
-  OrientationValue v;
-  v.t = t;
-  return v;
-}
-
-struct RawEvent {
-  OrientationValue at;
-  EventKind kind;
-  std::vector<int> cause;
-};
-
 struct VertexPair {
   int object, a, b;  // static vertex a of object, moving vertex b
 };
 
-// Two contacts with parallel normals for every t, and (1 + t^2)(beta2 -
-// lambda beta1) for alpha2 = lambda alpha1: zero exactly where the lines are
-// the same (identically zero: the same line for all t).
-struct CoincidentPair {
-  int c1, c2;
-  Poly poly;
-};
-
-// Two vertex pairs at equal distances, and the condition R (b - b') = a - a':
-// (1 + t^2)(u x R v) = 0 with (1 + t^2)(u . R v) > 0, u = a - a', v = b - b'.
-struct VertexPairPair {
-  int v1, v2;
-  Poly cross, dot;
-};
-
+// The event search over the arithmetic A (cspace/arithmetic.h): the
+// polynomials of the combinations, the pruning rules, the roots and their
+// checks, written once.
+template <class A>
 class EventFinder {
+  using C = typename A::Coef;
+  using R = typename A::Root;
+  using Poly = std::vector<C>;
+  using OValue = BasicOrientationValue<A>;
+
+  // ---- Polynomials in t ---------------------------------------------------------
+  static Poly add(Poly a, const Poly& b) {
+    if (a.size() < b.size()) a.resize(b.size());
+    for (std::size_t i = 0; i < b.size(); ++i) a[i] += b[i];
+    return a;
+  }
+  static Poly sub(Poly a, const Poly& b) {
+    if (a.size() < b.size()) a.resize(b.size());
+    for (std::size_t i = 0; i < b.size(); ++i) a[i] -= b[i];
+    return a;
+  }
+  static Poly mul(const Poly& a, const Poly& b) {
+    if (a.empty() || b.empty()) return {};
+    Poly r(a.size() + b.size() - 1);
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
+    return r;
+  }
+  static Poly scaled(Poly a, const C& k) {
+    for (C& c : a) c *= k;
+    return a;
+  }
+  static bool is_zero(const Poly& p) {
+    return std::all_of(p.begin(), p.end(), [](const C& c) { return A::sign(c) == 0; });
+  }
+  static const Poly& one_plus_t2() {
+    static const Poly p{C(1), C(0), C(1)};
+    return p;
+  }
+  static C abs_c(const C& c) { return A::less(c, C(0)) ? C(-c) : c; }
+  static const C& max_c(const C& a, const C& b) { return A::less(a, b) ? b : a; }
+  static const C& min_c(const C& a, const C& b) { return A::less(b, a) ? b : a; }
+
+  // (1 + t^2)(k0 + cos k1 + sin k2) with cos = (1-t^2)/(1+t^2), sin = 2t/(1+t^2).
+  static Poly quad(const std::array<C, 3>& k) { return {k[0] + k[1], 2 * k[2], k[0] - k[1]}; }
+
+  // The form's coefficients in the arithmetic: the exact ones, or their
+  // doubles (CForm::approx) in the float build.
+  static auto form(const CForm& f)
+      -> std::conditional_t<A::exact, const TrigAffine<Rational>&, TrigAffine<C>> {
+    if constexpr (A::exact) {
+      return f.exact;
+    } else {
+      TrigAffine<C> out;
+      for (int k = 0; k < 3; ++k) {
+        out.ax[k] = ScaledDouble::of(f.approx.ax[k]);
+        out.ay[k] = ScaledDouble::of(f.approx.ay[k]);
+        out.b[k] = ScaledDouble::of(f.approx.b[k]);
+      }
+      return out;
+    }
+  }
+
+  // (1 + t^2) times the coefficients of a form's line at t.
+  struct QLine {
+    Poly a, b, c;
+  };
+  static QLine qline(const TrigAffine<C>& f) { return {quad(f.ax), quad(f.ay), quad(f.b)}; }
+  static Poly cross(const QLine& p, const QLine& q) { return sub(mul(p.a, q.b), mul(q.a, p.b)); }
+  static Poly det3(const QLine& l1, const QLine& l2, const QLine& l3) {
+    Poly m1 = sub(mul(l2.b, l3.c), mul(l3.b, l2.c));
+    Poly m2 = sub(mul(l2.a, l3.c), mul(l3.a, l2.c));
+    Poly m3 = sub(mul(l2.a, l3.b), mul(l3.a, l2.b));
+    return add(sub(mul(l1.a, m1), mul(l1.b, m2)), mul(l1.c, m3));
+  }
+
+  struct CPt {
+    C x, y;
+  };
+  // (1 + t^2)^2 f(a - R b): (1 + t^2)(a - R b) = (ax (1+t^2) - (1-t^2) bx + 2t by,
+  // ay (1+t^2) - 2t bx - (1-t^2) by).
+  static Poly form_at_vertex_pair(const TrigAffine<C>& f, const CPt& a, const CPt& b) {
+    Poly px{a.x - b.x, 2 * b.y, a.x + b.x};
+    Poly py{a.y - b.y, -2 * b.x, a.y + b.y};
+    return add(add(mul(quad(f.ax), px), mul(quad(f.ay), py)), mul(quad(f.b), one_plus_t2()));
+  }
+
+  // Every real root of a nonzero p has |t| < 1 + max |p_i / p_d| (Cauchy).
+  static C cauchy_bound(const Poly& p) {
+    std::size_t d = p.size();
+    while (d > 0 && A::sign(p[d - 1]) == 0) --d;
+    C m(0);
+    for (std::size_t i = 0; i + 1 < d; ++i) m = max_c(m, abs_c(p[i] / p[d - 1]));
+    return m + 1;
+  }
+
+  // ---- Interval arithmetic on polynomials (pruning rule C) -----------------------
+  struct CInterval {
+    C lo, hi;
+  };
+  static CInterval times(const CInterval& a, const CInterval& b) {
+    const C p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
+    return {min_c(min_c(p[0], p[1]), min_c(p[2], p[3])),
+            max_c(max_c(p[0], p[1]), max_c(p[2], p[3]))};
+  }
+  // The natural interval extension of p by Horner's rule: contains p(x) for
+  // every x in the interval (each operation encloses its exact range).
+  static CInterval horner(const Poly& p, const CInterval& x) {
+    CInterval v{C(0), C(0)};
+    for (auto it = p.rbegin(); it != p.rend(); ++it) {
+      v = times(v, x);
+      v.lo += *it;
+      v.hi += *it;
+    }
+    return v;
+  }
+  static C evaluate(const Poly& p, const C& x) {
+    C v(0);
+    for (auto it = p.rbegin(); it != p.rend(); ++it) v = v * x + *it;
+    return v;
+  }
+  static Poly derivative(const Poly& p) {
+    Poly d;
+    for (std::size_t i = 1; i < p.size(); ++i) d.push_back(p[i] * C(static_cast<long>(i)));
+    return d;
+  }
+  static Poly trimmed(Poly p) {
+    while (!p.empty() && A::sign(p.back()) == 0) p.pop_back();
+    return p;
+  }
+  // Does p certainly not vanish on [lo, hi]? Two enclosures of p's range, each
+  // containing p(t) for every t there: Horner's, and the mean-value form
+  // p(m) + p'([lo, hi]) ([lo, hi] - m) (p(t) = p(m) + p'(xi)(t - m) for some xi
+  // between m and t). Either excluding 0 proves there is no root (in the float
+  // build: the signs are taken with its tolerance, and nothing is proved).
+  static bool nonzero_on(const Poly& p, const C& lo, const C& hi) {
+    const CInterval x{lo, hi};
+    const CInterval h = horner(p, x);
+    if (A::sign(h.lo) > 0 || A::sign(h.hi) < 0) return true;
+    const C m = (lo + hi) / 2, r = (hi - lo) / 2;
+    const C pm = evaluate(p, m);
+    const CInterval d = horner(derivative(p), x);
+    const C bound = max_c(abs_c(d.lo), abs_c(d.hi)) * r;
+    return A::sign(abs_c(pm) - bound) > 0;
+  }
+  // The same on [lo, +inf) (lo > 0) or (-inf, hi] (hi < 0): with s = 1/t the
+  // reversed polynomial s^d p(1/s) vanishes at s iff p does at t = 1/s.
+  static bool nonzero_beyond(const Poly& p, const C& end) {
+    Poly rev(p.rbegin(), p.rend());
+    const C s = C(1) / end;
+    return A::sign(s) > 0 ? nonzero_on(rev, C(0), s) : nonzero_on(rev, s, C(0));
+  }
+  // p / d, d dividing p exactly.
+  static Poly divide_exactly(Poly p, const Poly& d) {
+    p = trimmed(std::move(p));
+    const Poly dd = trimmed(d);
+    if (p.size() < dd.size()) return p;
+    Poly q(p.size() - dd.size() + 1);
+    for (std::size_t k = q.size(); k-- > 0;) {
+      q[k] = p[k + dd.size() - 1] / dd.back();
+      for (std::size_t i = 0; i < dd.size(); ++i) p[k + i] -= q[k] * dd[i];
+    }
+    return q;
+  }
+
+  // ---- Ends of t-ranges -----------------------------------------------------------
+  // -inf, a finite value, or +inf.
+  struct End {
+    int inf = 0;  // -1, 0, +1
+    R t{};
+    static End finite(R v) { return {0, std::move(v)}; }
+  };
+  // sign(r - e)
+  static int cmp_end(const R& r, const End& e) {
+    if (e.inf != 0) return -e.inf;
+    return A::compare(r, e.t);
+  }
+  static int cmp_ends(const End& a, const End& b) {
+    if (a.inf != 0 || b.inf != 0) return a.inf == b.inf ? 0 : (a.inf < b.inf ? -1 : 1);
+    return A::compare(a.t, b.t);
+  }
+  // Outer bounds of an end (nullopt: infinite).
+  static std::optional<C> lower_bound_of(const End& e) {
+    if (e.inf != 0) return std::nullopt;
+    return A::bounds(e.t, end_width()).first;
+  }
+  static std::optional<C> upper_bound_of(const End& e) {
+    if (e.inf != 0) return std::nullopt;
+    return A::bounds(e.t, end_width()).second;
+  }
+
+  // Enclosures of cos and sin over t in [lo, hi] (nullopt: infinite ends), as
+  // outward intervals. cos = (1-t^2)/(1+t^2) is even and decreasing in |t| (-1
+  // at infinity); sin = 2t/(1+t^2) increases on [-1, 1] and decreases outside
+  // (0 at infinity): the extremes are at the ends, at t = 0 for cos, at t =
+  // +-1 for sin.
+  static std::pair<Interval, Interval> trig_enclosure(const std::optional<C>& lo,
+                                                      const std::optional<C>& hi) {
+    auto cos_of = [](const C& t) { return C((1 - t * t) / (1 + t * t)); };
+    auto sin_of = [](const C& t) { return C(2 * t / (1 + t * t)); };
+    auto contains = [&](const C& v) {
+      return (!lo || !A::less(v, *lo)) && (!hi || !A::less(*hi, v));
+    };
+    const C cmax = contains(C(0)) ? C(1) : (hi && A::less(*hi, C(0)) ? cos_of(*hi) : cos_of(*lo));
+    const C cmin = (!lo || !hi) ? C(-1) : min_c(cos_of(*lo), cos_of(*hi));
+    std::vector<C> s;
+    s.push_back(lo ? sin_of(*lo) : C(0));
+    s.push_back(hi ? sin_of(*hi) : C(0));
+    if (contains(C(1))) s.emplace_back(1);
+    if (contains(C(-1))) s.emplace_back(-1);
+    auto [smin, smax] = std::minmax_element(s.begin(), s.end(), A::less);
+    return {Interval(to_interval(cmin).inf(), to_interval(cmax).sup()),
+            Interval(to_interval(*smin).inf(), to_interval(*smax).sup())};
+  }
+
+  struct RawEvent {
+    OValue at;
+    EventKind kind;
+    std::vector<int> cause;
+  };
+
+  // Two contacts with parallel normals for every t, and (1 + t^2)(beta2 -
+  // lambda beta1) for alpha2 = lambda alpha1: zero exactly where the lines are
+  // the same (identically zero: the same line for all t).
+  struct CoincidentPair {
+    int c1, c2;
+    Poly poly;
+  };
+
+  // Two vertex pairs at equal distances, and the condition R (b - b') = a - a':
+  // (1 + t^2)(u x R v) = 0 with (1 + t^2)(u . R v) > 0, u = a - a', v = b - b'.
+  struct VertexPairPair {
+    int v1, v2;
+    Poly cross, dot;
+  };
+
+  // Lexicographic order of coefficient arrays (map keys).
+  struct LexLess {
+    template <std::size_t N>
+    bool operator()(const std::array<C, N>& a, const std::array<C, N>& b) const {
+      return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), A::less);
+    }
+  };
+
  public:
   EventFinder(const ContactModel& model, EventStats& stats) : model_(model), stats_(stats) {
     const auto& contacts = model_.contacts();
     for (int id = 0; id < static_cast<int>(contacts.size()); ++id) {
       const BasicContact& c = contacts[id];
       id_of_[{static_cast<int>(c.type), c.moving, c.object, c.fixed}] = id;
-      surface_.push_back(qline(c.surface.exact));
+      surface_.push_back(qline(form(c.surface)));
+    }
+    auto point = [](const Point2& p) { return CPt{A::from_rational(p.x), A::from_rational(p.y)}; };
+    for (const Point2& p : model_.task().moving.vertices) moving_.push_back(point(p));
+    for (const auto& object : model_.task().statics) {
+      statics_.emplace_back();
+      for (const Point2& p : object.vertices) statics_.back().push_back(point(p));
     }
     const int nb = static_cast<int>(model_.task().moving.vertices.size());
     for (int o = 0; o < static_cast<int>(model_.task().statics.size()); ++o) {
@@ -440,13 +468,13 @@ class EventFinder {
     build_vertex_pair_pairs();
   }
 
-  std::vector<CriticalOrientation> run() {
+  std::vector<BasicCriticalOrientation<A>> run() {
     set_domain();
-    if (infinity_in_domain_) push({OrientationValue::at_infinity(), EventKind::Phi180, {}});
+    if (infinity_in_domain_) push({OValue::at_infinity(), EventKind::Phi180, {}});
     parallel_events();
     if (cmp_ends(dlo_, dhi_) < 0) {
       std::vector<End> cuts{dlo_};
-      for (const AlgebraicReal& p : parallel_roots_)
+      for (const R& p : parallel_roots_)
         if (cmp_end(p, dlo_) > 0 && cmp_end(p, dhi_) < 0) cuts.push_back(End::finite(p));
       cuts.push_back(dhi_);
       for (std::size_t k = 0; k + 1 < cuts.size(); ++k) sub_interval(cuts[k], cuts[k + 1]);
@@ -459,33 +487,31 @@ class EventFinder {
   void set_domain() {
     const auto& window = model_.task().orientation_window;
     if (!window) {
-      dlo_ = {-1, AlgebraicReal()};
-      dhi_ = {+1, AlgebraicReal()};
+      dlo_ = {-1, R{}};
+      dhi_ = {+1, R{}};
       infinity_in_domain_ = true;
       return;
     }
     const Orientation &lower = (*window)[0], &upper = (*window)[1];
-    push({OrientationValue::of(lower), EventKind::WindowEnd, {}});
-    push({OrientationValue::of(upper), EventKind::WindowEnd, {}});
+    push({OValue::of(lower), EventKind::WindowEnd, {}});
+    push({OValue::of(upper), EventKind::WindowEnd, {}});
     infinity_in_domain_ = upper.is_infinite();
     if (lower.is_infinite()) {  // lower = upper = 180 deg: the window is t = inf
-      dlo_ = dhi_ = {+1, AlgebraicReal()};
+      dlo_ = dhi_ = {+1, R{}};
       return;
     }
-    dlo_ = End::finite(AlgebraicReal(lower.t()));
-    dhi_ = upper.is_infinite() ? End{+1, AlgebraicReal()} : End::finite(AlgebraicReal(upper.t()));
+    dlo_ = End::finite(A::root(lower.t()));
+    dhi_ = upper.is_infinite() ? End{+1, R{}} : End::finite(A::root(upper.t()));
   }
-  bool in_domain(const AlgebraicReal& r) const {
-    return cmp_end(r, dlo_) >= 0 && cmp_end(r, dhi_) <= 0;
-  }
+  bool in_domain(const R& r) const { return cmp_end(r, dlo_) >= 0 && cmp_end(r, dhi_) <= 0; }
 
   void push(RawEvent e) { raw_.push_back(std::move(e)); }
 
   int contact(int type, int moving, int object, int fixed) const {
     return id_of_.at({type, moving, object, fixed});
   }
-  const Point2& static_vertex(int o, int j) const { return model_.task().statics[o].vertices[j]; }
-  const Point2& moving_vertex(int i) const { return model_.task().moving.vertices[i]; }
+  const CPt& static_vertex(int o, int j) const { return statics_[o][j]; }
+  const CPt& moving_vertex(int i) const { return moving_[i]; }
   int na(int o) const { return static_cast<int>(model_.task().statics[o].vertices.size()); }
   int nb() const { return static_cast<int>(model_.task().moving.vertices.size()); }
   int vp(int o, int j, int i) const { return vp_index_.at({o, j, i}); }
@@ -500,37 +526,37 @@ class EventFinder {
   }
 
   // ---- Parallel events -------------------------------------------------------
-  static std::pair<Rational, Rational> direction_key(const Rational& dx, const Rational& dy) {
-    if (sgn(dx) != 0) return {Rational(1), Rational(dy / dx)};
-    return {Rational(0), Rational(1)};
+  static std::pair<C, C> direction_key(const C& dx, const C& dy) {
+    if (A::sign(dx) != 0) return {C(1), C(dy / dx)};
+    return {C(0), C(1)};
   }
 
   void parallel_events() {
-    using Dir = std::pair<Rational, Rational>;
     struct Group {
       Poly poly;
       std::vector<std::vector<int>> causes;
     };
-    std::map<std::pair<Dir, Dir>, Group> groups;
-    const auto& B = model_.task().moving.vertices;
+    std::map<std::array<C, 4>, Group, LexLess> groups;
     for (int o = 0; o < static_cast<int>(model_.task().statics.size()); ++o) {
-      const auto& A = model_.task().statics[o].vertices;
+      const auto& verts = statics_[o];
       for (const auto& P : model_.static_pieces()[o])
         for (std::size_t e = 0; e < P.size(); ++e) {
           const int j1 = P[e], j2 = P[(e + 1) % P.size()];
           const bool real_static = (j1 + 1) % na(o) == j2;
-          Rational dx = A[j2].x - A[j1].x, dy = A[j2].y - A[j1].y;
+          const C dx = verts[j2].x - verts[j1].x, dy = verts[j2].y - verts[j1].y;
           for (const auto& Q : model_.moving_pieces())
             for (std::size_t f = 0; f < Q.size(); ++f) {
               ++stats_.parallel_candidates;
               const int i1 = Q[f], i2 = Q[(f + 1) % Q.size()];
               const bool real_moving = (i1 + 1) % nb() == i2;
-              Rational gx = B[i2].x - B[i1].x, gy = B[i2].y - B[i1].y;
-              auto [it, fresh] = groups.try_emplace({direction_key(dx, dy), direction_key(gx, gy)});
+              const C gx = moving_[i2].x - moving_[i1].x, gy = moving_[i2].y - moving_[i1].y;
+              const auto [k1, k2] = direction_key(dx, dy);
+              const auto [k3, k4] = direction_key(gx, gy);
+              auto [it, fresh] = groups.try_emplace({k1, k2, k3, k4});
               if (fresh) {
                 // nu x R mu = cos (nu x mu) + sin (nu . mu), nu x mu = d x g, nu . mu = d . g.
-                Rational X = dx * gy - dy * gx, Y = dx * gx + dy * gy;
-                it->second.poly = {X, 2 * Y, Rational(-X)};
+                const C X = dx * gy - dy * gx, Y = dx * gx + dy * gy;
+                it->second.poly = {X, 2 * Y, C(-X)};
               }
               std::vector<int> cause;
               if (real_static) {
@@ -547,27 +573,24 @@ class EventFinder {
         }
     }
     for (auto& [key, g] : groups) {
-      std::vector<AlgebraicReal> roots;
+      std::vector<R> roots;
       ++stats_.root_isolations;
-      for (AlgebraicReal& r : AlgebraicReal::real_roots(g.poly))
+      for (R& r : A::real_roots(g.poly))
         if (in_domain(r)) roots.push_back(std::move(r));
-      const bool at_infinity = sgn(g.poly[2]) == 0 && infinity_in_domain_;
+      const bool at_infinity = A::sign(g.poly[2]) == 0 && infinity_in_domain_;
       stats_.real_events += roots.size() + (at_infinity ? 1 : 0);
-      for (const AlgebraicReal& r : roots) {
+      for (const R& r : roots) {
         parallel_roots_.push_back(r);
-        const OrientationValue at = finite(r);
+        const OValue at = OValue::finite(r);
         for (const auto& cause : g.causes) push({at, EventKind::Parallel, cause});
       }
       if (at_infinity)
         for (const auto& cause : g.causes)
-          push({OrientationValue::at_infinity(), EventKind::Parallel, cause});
+          push({OValue::at_infinity(), EventKind::Parallel, cause});
     }
-    std::sort(parallel_roots_.begin(), parallel_roots_.end(),
-              [](const AlgebraicReal& a, const AlgebraicReal& b) { return a.compare(b) < 0; });
+    std::sort(parallel_roots_.begin(), parallel_roots_.end(), A::root_less);
     parallel_roots_.erase(std::unique(parallel_roots_.begin(), parallel_roots_.end(),
-                                      [](const AlgebraicReal& a, const AlgebraicReal& b) {
-                                        return a.compare(b) == 0;
-                                      }),
+                                      [](const R& a, const R& b) { return A::compare(a, b) == 0; }),
                           parallel_roots_.end());
   }
 
@@ -575,64 +598,74 @@ class EventFinder {
   void build_coincident_pairs() {
     const auto& contacts = model_.contacts();
     // Group by the normal's six coefficients up to a factor.
-    std::map<std::array<Rational, 6>, std::vector<int>> by_normal;
+    std::map<std::array<C, 6>, std::vector<int>, LexLess> by_normal;
     for (int id = 0; id < static_cast<int>(contacts.size()); ++id) {
-      const auto& f = contacts[id].surface.exact;
-      std::array<Rational, 6> n{f.ax[0], f.ax[1], f.ax[2], f.ay[0], f.ay[1], f.ay[2]};
-      Rational lead;
-      for (const Rational& v : n)
-        if (sgn(v) != 0) {
+      const TrigAffine<C>& f = form(contacts[id].surface);
+      std::array<C, 6> n{f.ax[0], f.ax[1], f.ax[2], f.ay[0], f.ay[1], f.ay[2]};
+      C lead;
+      for (const C& v : n)
+        if (A::sign(v) != 0) {
           lead = v;
           break;
         }
-      for (Rational& v : n) v /= lead;
+      for (C& v : n) v /= lead;
       by_normal[n].push_back(id);
     }
     for (const auto& [n, ids] : by_normal)
       for (std::size_t x = 0; x < ids.size(); ++x)
         for (std::size_t y = x + 1; y < ids.size(); ++y) {
-          const auto& f1 = contacts[ids[x]].surface.exact;
-          const auto& f2 = contacts[ids[y]].surface.exact;
-          Rational lambda;
+          const TrigAffine<C>& f1 = form(contacts[ids[x]].surface);
+          const TrigAffine<C>& f2 = form(contacts[ids[y]].surface);
+          C lambda;
           for (int k = 0; k < 3; ++k) {
-            if (sgn(f1.ax[k]) != 0) lambda = f2.ax[k] / f1.ax[k];
-            if (sgn(f1.ay[k]) != 0) lambda = f2.ay[k] / f1.ay[k];
+            if (A::sign(f1.ax[k]) != 0) lambda = f2.ax[k] / f1.ax[k];
+            if (A::sign(f1.ay[k]) != 0) lambda = f2.ay[k] / f1.ay[k];
           }
-          std::array<Rational, 3> beta;
+          std::array<C, 3> beta;
           for (int k = 0; k < 3; ++k) beta[k] = f2.b[k] - lambda * f1.b[k];
           coincident_.push_back({ids[x], ids[y], quad(beta)});
         }
   }
 
   void build_vertex_pair_pairs() {
+    auto same_point = [](const CPt& p, const CPt& q) {
+      return A::sign(p.x - q.x) == 0 && A::sign(p.y - q.y) == 0;
+    };
     for (int x = 0; x < static_cast<int>(vps_.size()); ++x)
       for (int y = x + 1; y < static_cast<int>(vps_.size()); ++y) {
-        const Point2 &a1 = static_vertex(vps_[x].object, vps_[x].a), &b1 = moving_vertex(vps_[x].b);
-        const Point2 &a2 = static_vertex(vps_[y].object, vps_[y].a), &b2 = moving_vertex(vps_[y].b);
-        if (a1 == a2 || b1 == b2) continue;  // never, or always, the same point
-        Rational ux = a1.x - a2.x, uy = a1.y - a2.y, vx = b1.x - b2.x, vy = b1.y - b2.y;
-        if (ux * ux + uy * uy != vx * vx + vy * vy) continue;
-        Rational X = ux * vy - uy * vx, Y = ux * vx + uy * vy;
-        vv_.push_back({x, y, Poly{X, 2 * Y, Rational(-X)}, Poly{Y, -2 * X, Rational(-Y)}});
+        const CPt &a1 = static_vertex(vps_[x].object, vps_[x].a), &b1 = moving_vertex(vps_[x].b);
+        const CPt &a2 = static_vertex(vps_[y].object, vps_[y].a), &b2 = moving_vertex(vps_[y].b);
+        // never, or always, the same point
+        if (same_point(a1, a2) || same_point(b1, b2)) continue;
+        const C ux = a1.x - a2.x, uy = a1.y - a2.y, vx = b1.x - b2.x, vy = b1.y - b2.y;
+        if (A::sign(ux * ux + uy * uy - (vx * vx + vy * vy)) != 0) continue;
+        const C X = ux * vy - uy * vx, Y = ux * vx + uy * vy;
+        vv_.push_back({x, y, Poly{X, 2 * Y, C(-X)}, Poly{Y, -2 * X, C(-Y)}});
       }
   }
 
   // ---- One sub-interval between parallel events --------------------------------
-  Rational sample(const End& lo, const End& hi) const {
-    if (lo.inf == 0 && hi.inf == 0) return rational_between(lo.t, hi.t);
-    if (lo.inf == 0) return Rational(floor_q(*upper_bound_of(lo)) + 1);
-    if (hi.inf == 0) return Rational(floor_q(*lower_bound_of(hi)) - 1);
-    return Rational(0);
+  static C sample(const End& lo, const End& hi) {
+    if constexpr (A::exact) {
+      if (lo.inf == 0 && hi.inf == 0) return A::between(lo.t, hi.t);
+      if (lo.inf == 0) return Rational(floor_q(*upper_bound_of(lo)) + 1);
+      if (hi.inf == 0) return Rational(floor_q(*lower_bound_of(hi)) - 1);
+      return Rational(0);
+    } else {
+      if (lo.inf == 0 && hi.inf == 0) return A::between(lo.t, hi.t);
+      if (lo.inf == 0) return ScaledDouble::of(lo.t + std::max(1.0, std::abs(lo.t)));
+      if (hi.inf == 0) return ScaledDouble::of(hi.t - std::max(1.0, std::abs(hi.t)));
+      return C(0);
+    }
   }
 
-  // Candidates at a rational orientation strictly between parallel events
-  // (the rule of cspace/slice.cpp's build_pairs, exactly).
-  std::vector<int> applicable_at(const Rational& t) const {
-    const Orientation phi = Orientation::from_t(t);
-    const Rational c = phi.cos(), s = phi.sin();
+  // Candidates at an orientation t strictly between parallel events (the
+  // rule of cspace/slice.cpp's build_pairs).
+  std::vector<int> applicable_at(const C& t) const {
+    const C c = (1 - t * t) / (1 + t * t), s = 2 * t / (1 + t * t);
     auto offset = [&](const CForm& f) {
-      const auto& b = f.exact.b;
-      return Rational(b[0] + c * b[1] + s * b[2]);
+      const auto& b = form(f).b;
+      return C(b[0] + c * b[1] + s * b[2]);
     };
     std::vector<int> out;
     for (const PiecePair& pair : model_.pairs()) {
@@ -643,19 +676,19 @@ class EventFinder {
       // Q are the support vertices; type 2 likewise over P.
       for (std::size_t e = 0; e < P.size(); ++e) {
         if ((P[e] + 1) % na(o) != P[(e + 1) % P.size()]) continue;
-        std::vector<Rational> v;
+        std::vector<C> v;
         for (const CForm& f : pair.static_edges[e]) v.push_back(offset(f));
-        const Rational h = *std::min_element(v.begin(), v.end());
+        const C h = *std::min_element(v.begin(), v.end(), A::less);
         for (std::size_t q = 0; q < Q.size(); ++q)
-          if (v[q] == h) out.push_back(contact(1, Q[q], o, P[e]));
+          if (A::sign(v[q] - h) == 0) out.push_back(contact(1, Q[q], o, P[e]));
       }
       for (std::size_t e = 0; e < Q.size(); ++e) {
         if ((Q[e] + 1) % nb() != Q[(e + 1) % Q.size()]) continue;
-        std::vector<Rational> v;
+        std::vector<C> v;
         for (const CForm& f : pair.moving_edges[e]) v.push_back(offset(f));
-        const Rational h = *std::min_element(v.begin(), v.end());
+        const C h = *std::min_element(v.begin(), v.end(), A::less);
         for (std::size_t a = 0; a < P.size(); ++a)
-          if (v[a] == h) out.push_back(contact(2, Q[e], o, P[a]));
+          if (A::sign(v[a] - h) == 0) out.push_back(contact(2, Q[e], o, P[a]));
       }
     }
     std::sort(out.begin(), out.end());
@@ -675,7 +708,7 @@ class EventFinder {
 
     std::vector<End> cuts{lo};
     for (const Rational& g : grid()) {
-      AlgebraicReal ga(g);
+      const R ga = A::root(g);
       if (cmp_end(ga, lo) > 0 && cmp_end(ga, hi) < 0) cuts.push_back(End::finite(ga));
     }
     cuts.push_back(hi);
@@ -741,13 +774,13 @@ class EventFinder {
     ProtectRounding protect;
     auto [ic, is] = trig_enclosure(rlo_, rhi_);
     std::vector<std::pair<Interval, Interval>> rb;
-    for (const Point2& b : model_.task().moving.vertices) {
+    for (const CPt& b : moving_) {
       Interval bx = to_interval(b.x), by = to_interval(b.y);
       rb.push_back({ic * bx - is * by, is * bx + ic * by});
     }
     vp_box_.resize(vps_.size());
     for (std::size_t v = 0; v < vps_.size(); ++v) {
-      const Point2& a = static_vertex(vps_[v].object, vps_[v].a);
+      const CPt& a = static_vertex(vps_[v].object, vps_[v].a);
       Interval x = to_interval(a.x) - rb[vps_[v].b].first;
       Interval y = to_interval(a.y) - rb[vps_[v].b].second;
       const auto [xlo, xhi] = bounds_of(x);
@@ -766,45 +799,51 @@ class EventFinder {
   // when e's defining polynomial d is linear or quadratic (then irreducible:
   // the minimal polynomial, which divides p whenever p(e) = 0) and e is d's
   // only root in the piece's rational range (d changes sign across it), so no
-  // other root in the piece is removed.
+  // other root in the piece is removed. The float build has no minimal
+  // polynomial and keeps p (its roots at e are dropped as equal to e).
   Poly deflated(Poly p, const End& e) const {
-    if (e.inf != 0) return p;
-    std::vector<Integer> di = e.t.defining_polynomial();
-    if (di.size() > 3) return p;
-    Poly d(di.begin(), di.end());
-    if (di.size() == 3 &&
-        (!rlo_ || !rhi_ || sgn(evaluate(d, *rlo_)) * sgn(evaluate(d, *rhi_)) >= 0))
+    if constexpr (!A::exact) {
+      (void)e;
       return p;
-    while (!is_zero(p) && e.t.sign_at(p) == 0) p = divide_exactly(std::move(p), d);
-    return p;
+    } else {
+      if (e.inf != 0) return p;
+      std::vector<Integer> di = e.t.defining_polynomial();
+      if (di.size() > 3) return p;
+      Poly d(di.begin(), di.end());
+      if (di.size() == 3 &&
+          (!rlo_ || !rhi_ || sgn(evaluate(d, *rlo_)) * sgn(evaluate(d, *rhi_)) >= 0))
+        return p;
+      while (!is_zero(p) && e.t.sign_at(p) == 0) p = divide_exactly(std::move(p), d);
+      return p;
+    }
   }
 
   // Rule C: the polynomial certainly does not vanish on the piece.
   bool excluded(const Poly& p) const {
     if (rlo_ && rhi_) return nonzero_on(p, *rlo_, *rhi_);
-    if (rlo_ && sgn(*rlo_) > 0) return nonzero_beyond(p, *rlo_);
-    if (rhi_ && sgn(*rhi_) < 0) return nonzero_beyond(p, *rhi_);
+    if (rlo_ && A::sign(*rlo_) > 0) return nonzero_beyond(p, *rlo_);
+    if (rhi_ && A::sign(*rhi_) < 0) return nonzero_beyond(p, *rhi_);
     return false;
   }
 
-  // The roots of p kept for this piece: after rule C, isolated on its
-  // rational outer bounds, then kept inside the piece (attributed to the
-  // piece whose lower end they are at) and inside the open sub-interval.
-  std::vector<AlgebraicReal> roots_in_piece(const Poly& poly) {
+  // The roots of p kept for this piece: after rule C, isolated on its outer
+  // bounds, then kept inside the piece (attributed to the piece whose lower
+  // end they are at) and inside the open sub-interval.
+  std::vector<R> roots_in_piece(const Poly& poly) {
     Poly p = poly;
     if (piece_first_) p = deflated(std::move(p), *piece_lo_);
     if (piece_last_) p = deflated(std::move(p), *piece_hi_);
     p = trimmed(std::move(p));
-    std::vector<AlgebraicReal> out;
+    std::vector<R> out;
     if (p.size() <= 1 || excluded(p)) {
       ++stats_.pruned_by_enclosure;
       return out;
     }
     ++stats_.root_isolations;
-    const Rational bound = cauchy_bound(p);
-    Rational lo = rlo_ ? *rlo_ : Rational(-bound), hi = rhi_ ? *rhi_ : bound;
-    if (lo > hi) return out;
-    for (AlgebraicReal& r : AlgebraicReal::real_roots_in(p, lo, hi)) {
+    const C bound = cauchy_bound(p);
+    const C lo = rlo_ ? *rlo_ : C(-bound), hi = rhi_ ? *rhi_ : bound;
+    if (A::less(hi, lo)) return out;
+    for (R& r : A::real_roots_in(p, lo, hi)) {
       const int c = cmp_end(r, *piece_lo_);
       if (c < 0 || (c == 0 && piece_first_) || cmp_end(r, *piece_hi_) >= 0) continue;
       out.push_back(std::move(r));
@@ -812,28 +851,29 @@ class EventFinder {
     return out;
   }
 
-  void record(const AlgebraicReal& r, EventKind kind, std::vector<int> cause) {
+  void record(const R& r, EventKind kind, std::vector<int> cause) {
     ++stats_.real_events;
     model_.sort_by_name(cause);
-    push({finite(r), kind, std::move(cause)});
+    push({OValue::finite(r), kind, std::move(cause)});
   }
 
   const Poly& along_at(int id, int v) {
     auto [it, fresh] = along_at_.try_emplace({id, v});
     if (fresh) {
       const VertexPair& w = vps_[v];
-      it->second = form_at_vertex_pair(model_.contacts()[id].along.exact,
+      it->second = form_at_vertex_pair(form(model_.contacts()[id].along),
                                        static_vertex(w.object, w.a), moving_vertex(w.b));
     }
     return it->second;
   }
+  C length2(int id) const { return A::from_rational(model_.contacts()[id].length2); }
   // Vertex pair v on the closed patch of contact id at r (given that it is on
   // its line): 0 <= along <= length2.
-  bool vertex_pair_on_patch(int id, int v, const AlgebraicReal& r) {
+  bool vertex_pair_on_patch(int id, int v, const R& r) {
     const Poly& n = along_at(id, v);
-    if (r.sign_at(n) < 0) return false;
-    const Poly m = sub(n, scaled(mul(one_plus_t2(), one_plus_t2()), model_.contacts()[id].length2));
-    return r.sign_at(m) <= 0;
+    if (A::sign_at(r, n) < 0) return false;
+    const Poly m = sub(n, scaled(mul(one_plus_t2(), one_plus_t2()), length2(id)));
+    return A::sign_at(r, m) <= 0;
   }
 
   void triple(const std::array<int, 3>& ids) {
@@ -844,29 +884,28 @@ class EventFinder {
       ++stats_.pruned_by_applicability;
       return;
     }
-    for (const AlgebraicReal& r : roots_in_piece(det))
+    for (const R& r : roots_in_piece(det))
       if (triple_on_patches(ids, r)) record(r, EventKind::Triple, {ids[0], ids[1], ids[2]});
   }
 
   // The three lines meet at r (det = 0); is their common point on the three
   // closed patches? It is (Dx/D, Dy/D) by Cramer's rule from two lines not
   // parallel at r, and (1 + t^2) D along(X) = A Dx + B Dy + C D.
-  bool triple_on_patches(const std::array<int, 3>& ids, const AlgebraicReal& r) {
+  bool triple_on_patches(const std::array<int, 3>& ids, const R& r) {
     static constexpr int kPairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
     for (const auto& pq : kPairs) {
       const QLine &lp = surface_[ids[pq[0]]], &lq = surface_[ids[pq[1]]];
       const Poly d = cross(lp, lq);
-      const int sd = r.sign_at(d);
+      const int sd = A::sign_at(r, d);
       if (sd == 0) continue;
       const Poly dx = sub(mul(lp.b, lq.c), mul(lq.b, lp.c));
       const Poly dy = sub(mul(lq.a, lp.c), mul(lp.a, lq.c));
       const Poly d_scaled = mul(one_plus_t2(), d);
       for (int id : ids) {
-        const QLine al = qline(model_.contacts()[id].along.exact);
+        const QLine al = qline(form(model_.contacts()[id].along));
         const Poly n = add(add(mul(al.a, dx), mul(al.b, dy)), mul(al.c, d));
-        if (r.sign_at(n) * sd < 0) return false;
-        if (r.sign_at(sub(n, scaled(d_scaled, model_.contacts()[id].length2))) * sd > 0)
-          return false;
+        if (A::sign_at(r, n) * sd < 0) return false;
+        if (A::sign_at(r, sub(n, scaled(d_scaled, length2(id)))) * sd > 0) return false;
       }
       return true;
     }
@@ -877,7 +916,7 @@ class EventFinder {
     auto [it, fresh] = line_at_.try_emplace({c, v});
     if (fresh) {
       const VertexPair& w = vps_[v];
-      it->second = form_at_vertex_pair(model_.contacts()[c].surface.exact,
+      it->second = form_at_vertex_pair(form(model_.contacts()[c].surface),
                                        static_vertex(w.object, w.a), moving_vertex(w.b));
     }
     const Poly& g = it->second;
@@ -886,7 +925,7 @@ class EventFinder {
       return;
     }
     const VertexPair& w = vps_[v];
-    for (const AlgebraicReal& r : roots_in_piece(g))
+    for (const R& r : roots_in_piece(g))
       if (vertex_pair_on_patch(c, v, r))
         record(r, EventKind::Triple,
                {c, contact(1, w.b, w.object, w.a), contact(2, w.b, w.object, w.a)});
@@ -898,7 +937,7 @@ class EventFinder {
       ++stats_.pruned_by_applicability;
       return;
     }
-    for (const AlgebraicReal& r : roots_in_piece(cp.poly)) {
+    for (const R& r : roots_in_piece(cp.poly)) {
       bool meet = false;
       for (auto [p, q] : {std::pair{cp.c1, cp.c2}, std::pair{cp.c2, cp.c1}})
         for (int v : patch_ends(q))
@@ -908,8 +947,8 @@ class EventFinder {
   }
 
   void vertex_pairs_meet(const VertexPairPair& w) {
-    for (const AlgebraicReal& r : roots_in_piece(w.cross)) {
-      if (r.sign_at(w.dot) <= 0) continue;
+    for (const R& r : roots_in_piece(w.cross)) {
+      if (A::sign_at(r, w.dot) <= 0) continue;
       const VertexPair &p = vps_[w.v1], &q = vps_[w.v2];
       record(r, EventKind::Triple,
              {contact(1, p.b, p.object, p.a), contact(2, p.b, p.object, p.a),
@@ -918,10 +957,12 @@ class EventFinder {
   }
 
   // ---- Merging -------------------------------------------------------------------
-  std::vector<CriticalOrientation> merge() {
+  // Sorted in an exact order; equal orientations (exactly, or within the
+  // float tolerance of the group's first) merged.
+  std::vector<BasicCriticalOrientation<A>> merge() {
     std::sort(raw_.begin(), raw_.end(),
-              [](const RawEvent& a, const RawEvent& b) { return compare(a.at, b.at) < 0; });
-    std::vector<CriticalOrientation> out;
+              [](const RawEvent& a, const RawEvent& b) { return sort_before(a.at, b.at); });
+    std::vector<BasicCriticalOrientation<A>> out;
     for (std::size_t i = 0; i < raw_.size();) {
       std::size_t j = i;
       std::vector<std::pair<EventKind, std::vector<int>>> causes;
@@ -931,7 +972,7 @@ class EventFinder {
       }
       std::sort(causes.begin(), causes.end());
       causes.erase(std::unique(causes.begin(), causes.end()), causes.end());
-      CriticalOrientation co;
+      BasicCriticalOrientation<A> co;
       co.at = raw_[i].at;
       for (auto& [k, c] : causes) {
         co.kinds.push_back(k);
@@ -947,6 +988,8 @@ class EventFinder {
   EventStats& stats_;
   std::map<std::tuple<int, int, int, int>, int> id_of_;
   std::vector<QLine> surface_;
+  std::vector<CPt> moving_;
+  std::vector<std::vector<CPt>> statics_;
   std::vector<VertexPair> vps_;
   std::map<std::tuple<int, int, int>, int> vp_index_;
   std::vector<CoincidentPair> coincident_;
@@ -954,7 +997,7 @@ class EventFinder {
 
   End dlo_, dhi_;
   bool infinity_in_domain_ = false;
-  std::vector<AlgebraicReal> parallel_roots_;
+  std::vector<R> parallel_roots_;
   std::vector<RawEvent> raw_;
 
   std::vector<int> candidates_;
@@ -964,7 +1007,7 @@ class EventFinder {
   const End* piece_lo_ = nullptr;
   const End* piece_hi_ = nullptr;
   bool piece_first_ = false, piece_last_ = false;
-  std::optional<Rational> rlo_, rhi_;
+  std::optional<C> rlo_, rhi_;
   std::vector<Box> vp_box_, patch_box_;
 
   std::map<std::array<int, 3>, Poly> det_;
@@ -973,12 +1016,18 @@ class EventFinder {
 
 }  // namespace
 
-std::vector<CriticalOrientation> critical_orientations(const ContactModel& model,
-                                                       EventStats* stats) {
+template <class A>
+std::vector<BasicCriticalOrientation<A>> basic_critical_orientations(const ContactModel& model,
+                                                                     EventStats* stats) {
   EventStats local;
   EventStats& st = stats ? *stats : local;
   st = EventStats{};
-  return EventFinder(model, st).run();
+  return EventFinder<A>(model, st).run();
 }
+
+template std::vector<BasicCriticalOrientation<ExactArithmetic>>
+basic_critical_orientations<ExactArithmetic>(const ContactModel&, EventStats*);
+template std::vector<BasicCriticalOrientation<FloatArithmetic>>
+basic_critical_orientations<FloatArithmetic>(const ContactModel&, EventStats*);
 
 }  // namespace fineplan

@@ -23,25 +23,48 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "cspace/arithmetic.h"
 #include "cspace/contact_model.h"
 #include "kernel/algebraic.h"
 
 namespace fineplan {
 
-// t = tan(phi/2), or t = inf (phi = 180 deg), which orders last.
-struct OrientationValue {
+// t = tan(phi/2), or t = inf (phi = 180 deg), which orders last; t in the
+// arithmetic A (cspace/arithmetic.h).
+template <class A>
+struct BasicOrientationValue {
+  using Root = typename A::Root;
   bool infinite = false;
-  AlgebraicReal t;  // meaningful when !infinite
+  Root t{};  // meaningful when !infinite
 
-  static OrientationValue of(const Orientation& o);
-  static OrientationValue at_infinity() { return {true, AlgebraicReal()}; }
-  // "inf", or the certified decimal of t.
-  std::string to_string(int digits = 20) const;
+  static BasicOrientationValue of(const Orientation& o) {
+    if (o.is_infinite()) return at_infinity();
+    return {false, A::root(o.t())};
+  }
+  static BasicOrientationValue finite(Root v) { return {false, std::move(v)}; }
+  static BasicOrientationValue at_infinity() { return {true, Root{}}; }
+  // "inf", or the decimal of t (certified in the exact arithmetic).
+  std::string to_string(int digits = 20) const {
+    return infinite ? std::string("inf") : A::to_string(t, digits);
+  }
 };
-// Exact: -1, 0, +1; inf is greater than every finite t.
-int compare(const OrientationValue& a, const OrientationValue& b);
+// -1, 0, +1 (exact, or within the float tolerance); inf is greater than
+// every finite t.
+template <class A>
+int compare(const BasicOrientationValue<A>& a, const BasicOrientationValue<A>& b) {
+  if (a.infinite || b.infinite) return static_cast<int>(a.infinite) - static_cast<int>(b.infinite);
+  return A::compare(a.t, b.t);
+}
+// A strict weak order for sorts (exact in both arithmetics).
+template <class A>
+bool sort_before(const BasicOrientationValue<A>& a, const BasicOrientationValue<A>& b) {
+  if (a.infinite || b.infinite) return !a.infinite && b.infinite;
+  return A::root_less(a.t, b.t);
+}
+using OrientationValue = BasicOrientationValue<ExactArithmetic>;
 inline bool operator==(const OrientationValue& a, const OrientationValue& b) {
   return compare(a, b) == 0;
 }
@@ -52,8 +75,9 @@ inline bool operator<(const OrientationValue& a, const OrientationValue& b) {
 enum class EventKind { Parallel, Coincident, Triple, WindowEnd, Phi180 };
 const char* to_string(EventKind k);
 
-struct CriticalOrientation {
-  OrientationValue at;
+template <class A>
+struct BasicCriticalOrientation {
+  BasicOrientationValue<A> at;
   // One entry per cause (several causes may share one t; merged exactly).
   std::vector<EventKind> kinds;
   // Per cause, the basic-contact ids involved, ordered by name: the two lines
@@ -70,6 +94,7 @@ struct CriticalOrientation {
   // window, so the others would add nothing).
   std::vector<std::vector<int>> causes;
 };
+using CriticalOrientation = BasicCriticalOrientation<ExactArithmetic>;
 
 // What the pruning did (per piece of a sub-interval between parallel events).
 struct EventStats {
@@ -107,8 +132,15 @@ struct EventStats {
 };
 
 // The critical orientations inside the task's orientation window (the whole
-// circle when absent), sorted, distinct (equal t merged exactly), t = inf last.
-std::vector<CriticalOrientation> critical_orientations(const ContactModel& model,
-                                                       EventStats* stats = nullptr);
+// circle when absent), sorted, distinct (equal t merged exactly; in the float
+// arithmetic within its merge tolerance), t = inf last. Instantiated for
+// ExactArithmetic and FloatArithmetic.
+template <class A>
+std::vector<BasicCriticalOrientation<A>> basic_critical_orientations(const ContactModel& model,
+                                                                     EventStats* stats = nullptr);
+inline std::vector<CriticalOrientation> critical_orientations(const ContactModel& model,
+                                                              EventStats* stats = nullptr) {
+  return basic_critical_orientations<ExactArithmetic>(model, stats);
+}
 
 }  // namespace fineplan

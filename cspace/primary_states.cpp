@@ -18,88 +18,192 @@ using Poly = QPoly;
 
 using RPt = Pt<RootNumber>;
 
-RootNumber limit(const Poly& n, const Poly& d, const OrientationValue& at,
-                 const std::shared_ptr<const AlgebraicReal>& theta) {
-  if (at.infinite) {
-    // t -> +-inf: the ratio of the leading terms (deg n <= deg d on a bounded
-    // boundary).
-    if (n.size() < d.size()) return RootNumber(0);
-    if (n.size() == d.size()) return RootNumber(Rational(n.back() / d.back()));
-    throw std::logic_error("primary_states: a C-edge curve is unbounded at t = inf");
+// ---- The point tests of the states, per arithmetic -----------------------------
+// StatePoints<A>::Point is a slice point as the states compare it; same(),
+// on_segment() (open: without the ends), may_meet() (the boxes of two
+// segments meet) and limit() (a cell vertex's C-edge curve at a bounding
+// event) are the only places where the two builds differ.
+template <class A>
+struct StatePoints;
+
+template <>
+struct StatePoints<ExactArithmetic> {
+  // A filter for the exact tests: doubles within a relative 1e-15 of the
+  // coordinates (RootNumber::approx). Two points that are equal have
+  // approximations within 2e-15 of their magnitude, far inside the
+  // tolerance, so a test refused by the filter is certainly false; the rest
+  // are decided exactly. Beyond 1e300 a double may overflow and the filter
+  // refuses nothing.
+  struct Approx {
+    double x, y;
+  };
+  struct Point {
+    RPt p;
+    Approx a;
+  };
+  static Point make(const Pt<RootNumber>& p) { return {p, {p.x.approx(), p.y.approx()}}; }
+  static Point make(const Pt<Rational>& p) { return make(RPt{RootNumber(p.x), RootNumber(p.y)}); }
+  static Point midpoint(const Point& a, const Point& b) {
+    return make(RPt{(a.p.x + b.p.x) / 2, (a.p.y + b.p.y) / 2});
   }
-  if (theta->sign_at(d) != 0) return RootNumber::ratio(theta, n, d);
-  // Both vanish at the event (the two lines become parallel there): cancel
-  // their common factor, the limit of the curve.
-  Poly g = qpoly::gcd(n, d);
-  Poly n2 = qpoly::divmod(n, g).first, d2 = qpoly::divmod(d, g).first;
-  if (theta->sign_at(d2) == 0)
-    throw std::logic_error("primary_states: a C-edge curve has a pole at an event");
-  return RootNumber::ratio(theta, n2, d2);
-}
+  static const RPt& coords(const Point& p) { return p.p; }
 
-RPt lift_point(const Pt<Rational>& p) {
-  return {RootNumber(p.x), RootNumber(p.y)};
-}
+  static bool exactly_same(const RPt& a, const RPt& b) {
+    return (a.x - b.x).sign() == 0 && (a.y - b.y).sign() == 0;
+  }
+  static bool exactly_on_segment(const RPt& p, const RPt& a, const RPt& b, bool open) {
+    RootNumber dx = b.x - a.x, dy = b.y - a.y, px = p.x - a.x, py = p.y - a.y;
+    if ((dx * py - dy * px).sign() != 0) return false;
+    RootNumber k = dx * px + dy * py, len = dx * dx + dy * dy;
+    if (len.sign() == 0) return !open && exactly_same(p, a);
+    int s0 = k.sign(), s1 = (len - k).sign();
+    return open ? (s0 > 0 && s1 > 0) : (s0 >= 0 && s1 >= 0);
+  }
+  static bool in_range(Approx a) { return std::abs(a.x) < 1e300 && std::abs(a.y) < 1e300; }
+  static double tolerance(Approx a, Approx b) {
+    return 1e-9 * (1 + std::max({std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)}));
+  }
+  static bool may_be_same(Approx a, Approx b) {
+    if (!in_range(a) || !in_range(b)) return true;
+    const double tol = tolerance(a, b);
+    return std::abs(a.x - b.x) <= tol && std::abs(a.y - b.y) <= tol;
+  }
+  // p may lie on the closed segment [a, b]: inside its bounding box.
+  static bool may_be_on(Approx p, Approx a, Approx b) {
+    if (!in_range(p) || !in_range(a) || !in_range(b)) return true;
+    const double tol = tolerance(a, b) + tolerance(p, p);
+    return p.x >= std::min(a.x, b.x) - tol && p.x <= std::max(a.x, b.x) + tol &&
+           p.y >= std::min(a.y, b.y) - tol && p.y <= std::max(a.y, b.y) + tol;
+  }
 
-bool same(const RPt& a, const RPt& b) {
-  return (a.x - b.x).sign() == 0 && (a.y - b.y).sign() == 0;
-}
+  // The exact tests behind the filters above (predicates "states.same_point",
+  // "states.on_segment"): a refusal is certain.
+  static bool same(const Point& p, const Point& q) {
+    static thread_local PredicateStats stats("states.same_point");
+    return filtered(
+        stats, [&]() { return may_be_same(p.a, q.a) ? std::nullopt : std::optional<bool>(false); },
+        [&]() { return exactly_same(p.p, q.p); });
+  }
+  static bool on_segment(const Point& p, const Point& a, const Point& b, bool open) {
+    static thread_local PredicateStats stats("states.on_segment");
+    return filtered(
+        stats,
+        [&]() { return may_be_on(p.a, a.a, b.a) ? std::nullopt : std::optional<bool>(false); },
+        [&]() { return exactly_on_segment(p.p, a.p, b.p, open); });
+  }
+  // The segments' boxes may meet (a refusal is certain, as above).
+  static bool may_meet(const Point& a1, const Point& a2, const Point& b1, const Point& b2) {
+    const Approx &p1 = a1.a, &p2 = a2.a, &q1 = b1.a, &q2 = b2.a;
+    const double tol = tolerance(p1, p2) + tolerance(q1, q2);
+    return !(std::max(p1.x, p2.x) + tol < std::min(q1.x, q2.x) ||
+             std::max(q1.x, q2.x) + tol < std::min(p1.x, p2.x) ||
+             std::max(p1.y, p2.y) + tol < std::min(q1.y, q2.y) ||
+             std::max(q1.y, q2.y) + tol < std::min(p1.y, p2.y));
+  }
 
-// p on the segment [a, b]; open excludes the ends.
-bool on_segment(const RPt& p, const RPt& a, const RPt& b, bool open) {
-  RootNumber dx = b.x - a.x, dy = b.y - a.y, px = p.x - a.x, py = p.y - a.y;
-  if ((dx * py - dy * px).sign() != 0) return false;
-  RootNumber k = dx * px + dy * py, len = dx * dx + dy * dy;
-  if (len.sign() == 0) return !open && same(p, a);
-  int s0 = k.sign(), s1 = (len - k).sign();
-  return open ? (s0 > 0 && s1 > 0) : (s0 >= 0 && s1 >= 0);
-}
-
-// A filter for the exact tests below: doubles within a relative 1e-15 of the
-// coordinates (RootNumber::approx). Two points that are equal have
-// approximations within 2e-15 of their magnitude, far inside the tolerance, so
-// a test refused by the filter is certainly false; the rest are decided
-// exactly. Beyond 1e300 a double may overflow and the filter refuses nothing.
-struct Approx {
-  double x, y;
+  // An event, as the limits need it.
+  struct At {
+    bool infinite;
+    std::shared_ptr<const AlgebraicReal> theta;
+  };
+  static At at(const OrientationValue& v) {
+    return {v.infinite, v.infinite ? nullptr : std::make_shared<const AlgebraicReal>(v.t)};
+  }
+  static RootNumber limit(const Poly& n, const Poly& d, const At& at) {
+    if (at.infinite) {
+      // t -> +-inf: the ratio of the leading terms (deg n <= deg d on a
+      // bounded boundary).
+      if (n.size() < d.size()) return RootNumber(0);
+      if (n.size() == d.size()) return RootNumber(Rational(n.back() / d.back()));
+      throw std::logic_error("primary_states: a C-edge curve is unbounded at t = inf");
+    }
+    if (at.theta->sign_at(d) != 0) return RootNumber::ratio(at.theta, n, d);
+    // Both vanish at the event (the two lines become parallel there): cancel
+    // their common factor, the limit of the curve.
+    Poly g = qpoly::gcd(n, d);
+    Poly n2 = qpoly::divmod(n, g).first, d2 = qpoly::divmod(d, g).first;
+    if (at.theta->sign_at(d2) == 0)
+      throw std::logic_error("primary_states: a C-edge curve has a pole at an event");
+    return RootNumber::ratio(at.theta, n2, d2);
+  }
+  static Point limit_point(const CEdgeCurve& cv, const At& at) {
+    return make(RPt{limit(cv.nx, cv.d, at), limit(cv.ny, cv.d, at)});
+  }
 };
-Approx approx(const RPt& p) {
-  return {p.x.approx(), p.y.approx()};
-}
-bool in_range(Approx a) {
-  return std::abs(a.x) < 1e300 && std::abs(a.y) < 1e300;
-}
-double tolerance(Approx a, Approx b) {
-  return 1e-9 * (1 + std::max({std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)}));
-}
-bool may_be_same(Approx a, Approx b) {
-  if (!in_range(a) || !in_range(b)) return true;
-  const double tol = tolerance(a, b);
-  return std::abs(a.x - b.x) <= tol && std::abs(a.y - b.y) <= tol;
-}
-// p may lie on the closed segment [a, b]: inside its bounding box.
-bool may_be_on(Approx p, Approx a, Approx b) {
-  if (!in_range(p) || !in_range(a) || !in_range(b)) return true;
-  const double tol = tolerance(a, b) + tolerance(p, p);
-  return p.x >= std::min(a.x, b.x) - tol && p.x <= std::max(a.x, b.x) + tol &&
-         p.y >= std::min(a.y, b.y) - tol && p.y <= std::max(a.y, b.y) + tol;
-}
 
-// same() and on_segment() behind the filters above (predicates
-// "states.same_point", "states.on_segment"): a refusal is certain.
-bool same_filtered(const RPt& p, Approx pa, const RPt& q, Approx qa) {
-  static thread_local PredicateStats stats("states.same_point");
-  return filtered(
-      stats, [&]() { return may_be_same(pa, qa) ? std::nullopt : std::optional<bool>(false); },
-      [&]() { return same(p, q); });
-}
-bool on_segment_filtered(const RPt& p, Approx pa, const RPt& a, Approx aa, const RPt& b, Approx ba,
-                         bool open) {
-  static thread_local PredicateStats stats("states.on_segment");
-  return filtered(
-      stats, [&]() { return may_be_on(pa, aa, ba) ? std::nullopt : std::optional<bool>(false); },
-      [&]() { return on_segment(p, a, b, open); });
-}
+// The float build: points identical within 1e-6 mm, on a segment when within
+// 1e-6 mm of its line and of its extent (docs/decisions/0007).
+template <>
+struct StatePoints<FloatArithmetic> {
+  static constexpr double kPointTol = 1e-6;
+  using Point = Pt<double>;
+  static Point make(const Pt<double>& p) { return p; }
+  static Point midpoint(const Point& a, const Point& b) {
+    return {(a.x + b.x) / 2, (a.y + b.y) / 2};
+  }
+  static const Point& coords(const Point& p) { return p; }
+  static bool same(const Point& a, const Point& b) {
+    return std::abs(a.x - b.x) <= kPointTol && std::abs(a.y - b.y) <= kPointTol;
+  }
+  static bool on_segment(const Point& p, const Point& a, const Point& b, bool open) {
+    const double dx = b.x - a.x, dy = b.y - a.y, px = p.x - a.x, py = p.y - a.y;
+    const double len = std::hypot(dx, dy);
+    if (len <= kPointTol) return !open && same(p, a);
+    if (std::abs(dx * py - dy * px) > kPointTol * len) return false;
+    const double k = (dx * px + dy * py) / len;  // mm along the segment
+    return open ? (k > kPointTol && k < len - kPointTol)
+                : (k >= -kPointTol && k <= len + kPointTol);
+  }
+  static bool may_meet(const Point& /*a1*/, const Point& /*a2*/, const Point& /*b1*/,
+                       const Point& /*b2*/) {
+    return true;
+  }
+
+  struct At {
+    bool infinite;
+    double t;
+  };
+  static At at(const BasicOrientationValue<FloatArithmetic>& v) { return {v.infinite, v.t}; }
+  static double eval(const std::vector<double>& c, double t) {
+    double v = 0;
+    for (auto it = c.rbegin(); it != c.rend(); ++it) v = v * t + *it;
+    return v;
+  }
+  static std::vector<double> derivative(const std::vector<double>& c) {
+    std::vector<double> d;
+    for (std::size_t i = 1; i < c.size(); ++i) d.push_back(c[i] * static_cast<double>(i));
+    return d;
+  }
+  // n / d at the event in double: the value when |d| > 1e-9 x the magnitude
+  // of its terms there; otherwise L'Hopital (n and d vanish together on a
+  // bounded curve) with the first derivative of d that does not. At t = inf
+  // the ratio of the leading coefficients (NaN when undefined: no test holds).
+  static double limit(const Poly& nq, const Poly& dq, const At& at) {
+    std::vector<double> n, d, m;
+    for (const Rational& c : nq) n.push_back(c.get_d());
+    for (const Rational& c : dq) {
+      d.push_back(c.get_d());
+      m.push_back(std::abs(c.get_d()));
+    }
+    if (at.infinite) {
+      if (d.empty()) return std::nan("");
+      const std::size_t k = d.size() - 1;
+      return k < n.size() ? n[k] / d[k] : 0.0;
+    }
+    for (int order = 0; order < 5 && !d.empty(); ++order) {
+      const double dv = eval(d, at.t);
+      if (std::abs(dv) > 1e-9 * std::max(eval(m, std::abs(at.t)), 1e-300))
+        return eval(n, at.t) / dv;
+      n = derivative(n);
+      d = derivative(d);
+      m = derivative(m);
+    }
+    return std::nan("");
+  }
+  static Point limit_point(const CEdgeCurve& cv, const At& at) {
+    return {limit(cv.nx, cv.d, at), limit(cv.ny, cv.d, at)};
+  }
+};
 
 struct UnionFind {
   std::vector<int> parent;
@@ -111,42 +215,60 @@ struct UnionFind {
   void join(int a, int b) { parent[find(a)] = find(b); }
 };
 
-// The elements of one slice, in Q(t*) (rational slices are lifted).
+// The elements of one slice as StatePoints (the exact build lifts rational
+// slices into Q(t*)).
+template <class A>
 struct Elements {
-  std::vector<RPt> vertex;
-  std::vector<Approx> vertex_approx;
-  std::vector<std::pair<Approx, Approx>> edge_approx;
+  using Point = typename StatePoints<A>::Point;
+  std::vector<Point> vertex;
   std::vector<std::vector<int>> vertex_set;
-  std::vector<std::pair<RPt, RPt>> edge;
+  std::vector<std::pair<Point, Point>> edge;
   std::vector<std::vector<int>> edge_set;
 };
 
-template <class P>
-Elements elements_of(const Slice<P>& s) {
-  Elements e;
+template <class A, class P>
+Elements<A> elements_of(const Slice<P>& s) {
+  using SP = StatePoints<A>;
+  Elements<A> e;
   for (const auto& v : s.vertices) {
-    if constexpr (std::is_same_v<typename P::FT, Rational>)
-      e.vertex.push_back(lift_point(v.at));
-    else
-      e.vertex.push_back(v.at);
+    e.vertex.push_back(SP::make(v.at));
     e.vertex_set.push_back(v.contacts);
   }
   for (const auto& x : s.edges) {
-    if constexpr (std::is_same_v<typename P::FT, Rational>)
-      e.edge.push_back({lift_point(x.from), lift_point(x.to)});
-    else
-      e.edge.push_back({x.from, x.to});
+    e.edge.push_back({SP::make(x.from), SP::make(x.to)});
     e.edge_set.push_back(x.contacts);
   }
-  for (const RPt& v : e.vertex) e.vertex_approx.push_back(approx(v));
-  for (const auto& [a, b] : e.edge) e.edge_approx.push_back({approx(a), approx(b)});
   return e;
 }
 
-}  // namespace
+template <class A>
+Elements<A> elements_of(const BasicEventSlice<A>& e) {
+  if constexpr (A::exact) {
+    if (!e.rational) return elements_of<A>(*e.algebraic);
+  }
+  return elements_of<A>(*e.rational);
+}
 
-PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
-  PrimaryStates out;
+// The order (5.2) of the contact at (x, y) of an event slice.
+int order_at_event(const ContactModel& model, const BasicEventSlice<ExactArithmetic>& e,
+                   const RPt& p) {
+  if (e.rational)
+    return classify<ExactPolicy>(model, *p.x.rational_value(), *p.y.rational_value(),
+                                 e.rational->orientation)
+        .order;
+  return classify_at_root(model, p.x, p.y, e.algebraic->root).order;
+}
+int order_at_event(const ContactModel& model, const BasicEventSlice<FloatArithmetic>& e,
+                   const Pt<double>& p) {
+  return classify<FloatPolicy>(model, Rational(p.x), Rational(p.y), e.rational->orientation).order;
+}
+
+template <class A>
+BasicPrimaryStates<A> build_states(const ContactModel& model, const BasicSweep<A>& sweep) {
+  using SP = StatePoints<A>;
+  using Policy = typename A::Policy;
+  using Point = typename SP::Point;
+  BasicPrimaryStates<A> out;
   UnionFind uf;
   std::vector<std::pair<int, int>> adjacent;  // element node pairs
   struct Node {
@@ -164,11 +286,10 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
   // Nodes of every slice element.
   const std::size_t nc = sweep.cells.size(), ne = sweep.events.size();
   std::vector<std::vector<int>> cell_vnode(nc), cell_enode(nc), ev_vnode(ne), ev_enode(ne);
-  std::vector<Elements> ev_elements(ne);
+  std::vector<Elements<A>> ev_elements(ne);
   for (std::size_t k = 0; k < ne; ++k) {
-    const EventSlice& e = sweep.events[k];
-    ev_elements[k] = e.rational ? elements_of(*e.rational) : elements_of(*e.algebraic);
-    const Elements& el = ev_elements[k];
+    ev_elements[k] = elements_of(sweep.events[k]);
+    const Elements<A>& el = ev_elements[k];
     for (std::size_t j = 0; j < el.vertex.size(); ++j)
       ev_vnode[k].push_back(node(el.vertex_set[j], 0, -1, static_cast<int>(k), false, j));
     for (std::size_t j = 0; j < el.edge.size(); ++j)
@@ -176,12 +297,12 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
     // Within the slice: an edge's closure holds its end vertices.
     for (std::size_t j = 0; j < el.edge.size(); ++j)
       for (std::size_t v = 0; v < el.vertex.size(); ++v)
-        if (same(el.vertex[v], el.edge[j].first) || same(el.vertex[v], el.edge[j].second))
+        if (SP::same(el.vertex[v], el.edge[j].first) || SP::same(el.vertex[v], el.edge[j].second))
           adjacent.push_back({ev_enode[k][j], ev_vnode[k][v]});
   }
   const bool whole = !model.task().orientation_window.has_value();
   for (std::size_t c = 0; c < nc; ++c) {
-    const Cell& cell = sweep.cells[c];
+    const BasicCell<A>& cell = sweep.cells[c];
     const auto& sl = cell.slice;
     const Rational ts = cell.sample.t();
     for (std::size_t j = 0; j < sl.vertices.size(); ++j)
@@ -191,24 +312,37 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
     // Each vertex as a curve over the cell.
     std::vector<CEdgeCurve> curves;
     for (const auto& v : sl.vertices) {
+      // The curve of the task's exact C-surfaces in both builds (the float
+      // build evaluates it in double, StatePoints<FloatArithmetic>::limit).
       auto cv = vertex_curve(model, v.contacts, ts);
-      if (!cv) throw std::logic_error("primary_states: a vertex with parallel contact lines");
-      const Rational d = qpoly::eval(cv->d, ts);
-      if (qpoly::eval(cv->nx, ts) / d != v.at.x || qpoly::eval(cv->ny, ts) / d != v.at.y)
-        throw std::logic_error("primary_states: a vertex is not on its contacts' lines");
+      if (!cv) {
+        // Exact: impossible (the sample is not an event). The float build may
+        // sample at an event it missed: no curve, no limit (NaN, no test holds).
+        if constexpr (A::exact)
+          throw std::logic_error("primary_states: a vertex with parallel contact lines");
+        curves.emplace_back();
+        continue;
+      }
+      if constexpr (A::exact) {
+        const Rational d = qpoly::eval(cv->d, ts);
+        if (qpoly::eval(cv->nx, ts) / d != v.at.x || qpoly::eval(cv->ny, ts) / d != v.at.y)
+          throw std::logic_error("primary_states: a vertex is not on its contacts' lines");
+      }
       curves.push_back(std::move(*cv));
     }
     out.cell_vertex_curve.push_back(curves);
-    std::map<std::pair<int, int>, int> vertex_at;  // cell vertex index by its exact point
+    // Cell vertex index by its point (exact, or within the float policy's eps).
+    std::map<std::pair<int, int>, int> vertex_at;
+    auto equal = [](const auto& p, const auto& q) {
+      return Policy::compare(p.x, q.x) == 0 && Policy::compare(p.y, q.y) == 0;
+    };
     for (std::size_t j = 0; j < sl.edges.size(); ++j) {
       for (std::size_t v = 0; v < sl.vertices.size(); ++v) {
         const auto& p = sl.vertices[v].at;
-        if ((p.x == sl.edges[j].from.x && p.y == sl.edges[j].from.y) ||
-            (p.x == sl.edges[j].to.x && p.y == sl.edges[j].to.y)) {
+        const bool at_from = equal(p, sl.edges[j].from);
+        if (at_from || equal(p, sl.edges[j].to)) {
           adjacent.push_back({cell_enode[c][j], cell_vnode[c][v]});
-          vertex_at[{static_cast<int>(j),
-                     (p.x == sl.edges[j].from.x && p.y == sl.edges[j].from.y) ? 0 : 1}] =
-              static_cast<int>(v);
+          vertex_at[{static_cast<int>(j), at_from ? 0 : 1}] = static_cast<int>(v);
         }
       }
     }
@@ -216,51 +350,39 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
     const std::size_t lo_event = whole ? (c == 0 ? ne - 1 : c - 1) : c;
     const std::size_t hi_event = whole ? c : c + 1;
     for (std::size_t k : {lo_event, hi_event}) {
-      const OrientationValue& at = sweep.events[k].event.at;
-      std::shared_ptr<const AlgebraicReal> theta;
-      if (!at.infinite) theta = std::make_shared<const AlgebraicReal>(at.t);
-      std::vector<RPt> lim;
-      std::vector<Approx> lim_approx;
-      for (const CEdgeCurve& cv : curves) {
-        lim.push_back({limit(cv.nx, cv.d, at, theta), limit(cv.ny, cv.d, at, theta)});
-        lim_approx.push_back(approx(lim.back()));
-      }
-      const Elements& el = ev_elements[k];
+      const auto at = SP::at(sweep.events[k].event.at);
+      std::vector<Point> lim;
+      for (const CEdgeCurve& cv : curves) lim.push_back(SP::limit_point(cv, at));
+      const Elements<A>& el = ev_elements[k];
       auto relate = [&](int cell_node, int event_node) {
         adjacent.push_back({cell_node, event_node});
         if (nodes[cell_node].contacts == nodes[event_node].contacts) uf.join(cell_node, event_node);
       };
       for (std::size_t v = 0; v < curves.size(); ++v) {
         for (std::size_t x = 0; x < el.vertex.size(); ++x)
-          if (same_filtered(lim[v], lim_approx[v], el.vertex[x], el.vertex_approx[x]))
-            relate(cell_vnode[c][v], ev_vnode[k][x]);
+          if (SP::same(lim[v], el.vertex[x])) relate(cell_vnode[c][v], ev_vnode[k][x]);
         for (std::size_t x = 0; x < el.edge.size(); ++x)
-          if (on_segment_filtered(lim[v], lim_approx[v], el.edge[x].first, el.edge_approx[x].first,
-                                  el.edge[x].second, el.edge_approx[x].second, true))
+          if (SP::on_segment(lim[v], el.edge[x].first, el.edge[x].second, true))
             relate(cell_vnode[c][v], ev_enode[k][x]);
       }
       for (std::size_t j = 0; j < sl.edges.size(); ++j) {
-        const int v1 = vertex_at.at({static_cast<int>(j), 0});
-        const int v2 = vertex_at.at({static_cast<int>(j), 1});
-        const RPt& p1 = lim[v1];
-        const RPt& p2 = lim[v2];
-        const Approx a1 = lim_approx[v1], a2 = lim_approx[v2];
+        const auto i1 = vertex_at.find({static_cast<int>(j), 0});
+        const auto i2 = vertex_at.find({static_cast<int>(j), 1});
+        if (i1 == vertex_at.end() || i2 == vertex_at.end()) {
+          if constexpr (A::exact)
+            throw std::logic_error("primary_states: an edge without its ends");
+          continue;  // the float slice's ends missed its vertices
+        }
+        const Point& p1 = lim[i1->second];
+        const Point& p2 = lim[i2->second];
         for (std::size_t x = 0; x < el.vertex.size(); ++x)
-          if (on_segment_filtered(el.vertex[x], el.vertex_approx[x], p1, a1, p2, a2, false))
-            relate(cell_enode[c][j], ev_vnode[k][x]);
+          if (SP::on_segment(el.vertex[x], p1, p2, false)) relate(cell_enode[c][j], ev_vnode[k][x]);
         for (std::size_t x = 0; x < el.edge.size(); ++x) {
           const auto& [q1, q2] = el.edge[x];
-          const auto& [b1, b2] = el.edge_approx[x];
           // The segments' boxes must meet for any of the three tests to hold.
-          const double tol = tolerance(a1, a2) + tolerance(b1, b2);
-          if (std::max(a1.x, a2.x) + tol < std::min(b1.x, b2.x) ||
-              std::max(b1.x, b2.x) + tol < std::min(a1.x, a2.x) ||
-              std::max(a1.y, a2.y) + tol < std::min(b1.y, b2.y) ||
-              std::max(b1.y, b2.y) + tol < std::min(a1.y, a2.y))
-            continue;
-          RPt mid{(q1.x + q2.x) / 2, (q1.y + q2.y) / 2};
-          if (on_segment(p1, q1, q2, true) || on_segment(p2, q1, q2, true) ||
-              on_segment(mid, p1, p2, false))
+          if (!SP::may_meet(p1, p2, q1, q2)) continue;
+          if (SP::on_segment(p1, q1, q2, true) || SP::on_segment(p2, q1, q2, true) ||
+              SP::on_segment(SP::midpoint(q1, q2), p1, p2, false))
             relate(cell_enode[c][j], ev_enode[k][x]);
         }
       }
@@ -273,14 +395,14 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
     int r = uf.find(static_cast<int>(n));
     auto [it, inserted] = state_of_root.emplace(r, static_cast<int>(out.states.size()));
     if (inserted) {
-      PrimaryState s;
+      BasicPrimaryState<A> s;
       s.id = it->second;
       s.contacts = nodes[n].contacts;
       s.dim = -1;
       out.states.push_back(s);
     }
     state_of[n] = it->second;
-    PrimaryState& s = out.states[it->second];
+    BasicPrimaryState<A>& s = out.states[it->second];
     if (nodes[n].dim > s.dim) {
       s.dim = nodes[n].dim;
       s.cell = nodes[n].cell;
@@ -334,14 +456,14 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
     // A cell position is open: report its bounding event on that side.
     int p = pos - (whole ? 0 : 1);
     if (p % 2 == 0) {  // a cell (whole: cell p/2; window: shifted)
-      const Cell& c = sweep.cells[p / 2];
+      const BasicCell<A>& c = sweep.cells[p / 2];
       return std::make_pair(low ? c.lo : c.hi, low && c.from_minus_infinity);
     }
     return std::make_pair(sweep.events[(pos - (whole ? 1 : 0)) / 2].event.at, false);
   };
   for (std::size_t s = 0; s < out.states.size(); ++s) {
     if (out.states[s].whole_circle) {
-      out.states[s].lo = out.states[s].hi = OrientationValue::at_infinity();
+      out.states[s].lo = out.states[s].hi = BasicOrientationValue<A>::at_infinity();
       out.states[s].lo_from_minus_infinity = true;
       continue;
     }
@@ -351,27 +473,21 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
     out.states[s].hi = hi.first;
   }
   // Orders at each state's sample element.
-  for (PrimaryState& s : out.states) {
+  for (BasicPrimaryState<A>& s : out.states) {
     if (s.cell >= 0) {
+      using FT = typename Policy::FT;
       const auto& sl = sweep.cells[s.cell].slice;
-      Pt<Rational> p =
-          s.on_edge ? Pt<Rational>{(sl.edges[s.element].from.x + sl.edges[s.element].to.x) / 2,
-                                   (sl.edges[s.element].from.y + sl.edges[s.element].to.y) / 2}
-                    : sl.vertices[s.element].at;
-      s.order = classify<ExactPolicy>(model, p.x, p.y, sweep.cells[s.cell].sample).order;
+      Pt<FT> p = s.on_edge ? Pt<FT>{(sl.edges[s.element].from.x + sl.edges[s.element].to.x) / 2,
+                                    (sl.edges[s.element].from.y + sl.edges[s.element].to.y) / 2}
+                           : sl.vertices[s.element].at;
+      s.order = classify<Policy>(model, Policy::to_rational(p.x), Policy::to_rational(p.y),
+                                 sweep.cells[s.cell].sample)
+                    .order;
     } else {
-      const EventSlice& e = sweep.events[s.event];
-      const Elements& el = ev_elements[s.event];
-      RPt p = s.on_edge ? RPt{(el.edge[s.element].first.x + el.edge[s.element].second.x) / 2,
-                              (el.edge[s.element].first.y + el.edge[s.element].second.y) / 2}
-                        : el.vertex[s.element];
-      if (e.rational) {
-        s.order = classify<ExactPolicy>(model, *p.x.rational_value(), *p.y.rational_value(),
-                                        e.rational->orientation)
-                      .order;
-      } else {
-        s.order = classify_at_root(model, p.x, p.y, e.algebraic->root).order;
-      }
+      const Elements<A>& el = ev_elements[s.event];
+      const Point p = s.on_edge ? SP::midpoint(el.edge[s.element].first, el.edge[s.element].second)
+                                : el.vertex[s.element];
+      s.order = order_at_event(model, sweep.events[s.event], SP::coords(p));
     }
   }
   // G-Nom.
@@ -395,5 +511,17 @@ PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
   }
   return out;
 }
+
+}  // namespace
+
+template <class A>
+BasicPrimaryStates<A> basic_primary_states(const ContactModel& model, const BasicSweep<A>& sweep) {
+  return build_states(model, sweep);
+}
+
+template BasicPrimaryStates<ExactArithmetic> basic_primary_states<ExactArithmetic>(
+    const ContactModel&, const BasicSweep<ExactArithmetic>&);
+template BasicPrimaryStates<FloatArithmetic> basic_primary_states<FloatArithmetic>(
+    const ContactModel&, const BasicSweep<FloatArithmetic>&);
 
 }  // namespace fineplan

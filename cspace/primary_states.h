@@ -18,7 +18,8 @@
 
 namespace fineplan {
 
-struct PrimaryState {
+template <class A>
+struct BasicPrimaryState {
   int id = 0;
   std::vector<int> contacts;  // ordered by name
   int order = 0;              // rank of the C-surface gradients (5.2)
@@ -29,7 +30,7 @@ struct PrimaryState {
   // phi = -180 deg (t = -inf). On the whole circle the order is circular:
   // `wraps` says the span runs from lo up through phi = 180 deg to hi
   // (lo > hi), `whole_circle` that the state meets every orientation.
-  OrientationValue lo, hi;
+  BasicOrientationValue<A> lo, hi;
   bool lo_from_minus_infinity = false;
   bool wraps = false, whole_circle = false;
   // Where a sample configuration lies: a cell (cell >= 0) or an event slice.
@@ -38,8 +39,9 @@ struct PrimaryState {
   int element = 0;       // index of that edge or vertex in its slice
 };
 
-struct PrimaryStates {
-  std::vector<PrimaryState> states;
+template <class A>
+struct BasicPrimaryStates {
+  std::vector<BasicPrimaryState<A>> states;
   GNom graph;  // vertex i is states[i]
   // For every slice element, its state: cells[c].edges[j] -> state, etc.
   std::vector<std::vector<int>> cell_edge_state, cell_vertex_state;
@@ -49,6 +51,15 @@ struct PrimaryStates {
   std::vector<std::vector<CEdgeCurve>> cell_vertex_curve;
 };
 
-PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep);
+using PrimaryState = BasicPrimaryState<ExactArithmetic>;
+using PrimaryStates = BasicPrimaryStates<ExactArithmetic>;
+
+// Instantiated for ExactArithmetic and FloatArithmetic (the float build takes
+// every sign of a point test with a tolerance, cspace/primary_states.cpp).
+template <class A>
+BasicPrimaryStates<A> basic_primary_states(const ContactModel& model, const BasicSweep<A>& sweep);
+inline PrimaryStates primary_states(const ContactModel& model, const Sweep& sweep) {
+  return basic_primary_states<ExactArithmetic>(model, sweep);
+}
 
 }  // namespace fineplan

@@ -16,30 +16,47 @@
 
 namespace fineplan {
 
-struct Cell {
+// Cells, event slices and the sweep in the arithmetic A (cspace/arithmetic.h);
+// the exact ones are Cell, EventSlice, Sweep.
+template <class A>
+struct BasicCell {
   // The open interval (lo, hi) in the order of phi. from_minus_infinity: lo is
   // t = -inf (phi = -180 deg, the same orientation as t = +inf), for the cell
   // that wraps around through phi = 180 deg on the whole circle.
-  OrientationValue lo, hi;
+  BasicOrientationValue<A> lo, hi;
   bool from_minus_infinity = false;
   Orientation sample;  // rational, strictly inside
-  Slice<ExactPolicy> slice;
+  Slice<typename A::Policy> slice;
 };
 
-struct EventSlice {
-  CriticalOrientation event;
-  std::optional<Slice<ExactPolicy>> rational;  // rational t or t = inf
-  std::optional<Slice<RootPolicy>> algebraic;  // irrational t
+template <class A>
+struct BasicEventSlice {
+  BasicCriticalOrientation<A> event;
+  // Rational t or t = inf; in the float build every event, at its double t
+  // (converted exactly).
+  std::optional<Slice<typename A::Policy>> rational;
+  std::optional<Slice<typename A::EventPolicy>> algebraic;  // irrational t (exact build)
 };
 
-struct Sweep {
-  std::vector<Cell> cells;         // in the order of phi
-  std::vector<EventSlice> events;  // in the order of phi
+template <class A>
+struct BasicSweep {
+  std::vector<BasicCell<A>> cells;         // in the order of phi
+  std::vector<BasicEventSlice<A>> events;  // in the order of phi
   EventStats stats;
 };
 
-// progress(done, total) is called after each slice.
-Sweep sweep(const ContactModel& model,
-            const std::function<void(std::size_t, std::size_t)>& progress = {});
+using Cell = BasicCell<ExactArithmetic>;
+using EventSlice = BasicEventSlice<ExactArithmetic>;
+using Sweep = BasicSweep<ExactArithmetic>;
+
+// progress(done, total) is called after each slice. Instantiated for
+// ExactArithmetic and FloatArithmetic.
+template <class A>
+BasicSweep<A> basic_sweep(const ContactModel& model,
+                          const std::function<void(std::size_t, std::size_t)>& progress = {});
+inline Sweep sweep(const ContactModel& model,
+                   const std::function<void(std::size_t, std::size_t)>& progress = {}) {
+  return basic_sweep<ExactArithmetic>(model, progress);
+}
 
 }  // namespace fineplan

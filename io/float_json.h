@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cspace/float_topology.h"
+#include "cspace/topology_diff.h"
 
 namespace fineplan {
 // INTERFACE §4 `cspace` with doubles:

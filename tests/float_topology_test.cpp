@@ -1,4 +1,4 @@
-// The float build of the contact-space topology (cspace/float_topology.h)
+// The float build of the contact-space topology (cspace/topology_diff.h)
 // against the exact one, on every fixture of tests/support/fixtures.h. The
 // disagreements are counted and printed as a table (and recorded as test
 // properties), not hidden; what must hold:
@@ -8,7 +8,7 @@
 //   - on block_corner (generic geometry) the float build agrees exactly;
 //   - float_topology never throws on the corpus, and its JSON has the
 //     INTERFACE §4 shape.
-#include "cspace/float_topology.h"
+#include "cspace/topology_diff.h"
 #include "io/float_json.h"
 
 #include <gtest/gtest.h>

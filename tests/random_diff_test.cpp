@@ -51,7 +51,7 @@
 
 #include "cspace/classify.h"
 #include "cspace/contact_model.h"
-#include "cspace/float_topology.h"
+#include "cspace/topology_diff.h"
 #include "cspace/primary_states.h"
 #include "cspace/slice.h"
 #include "cspace/sweep.h"

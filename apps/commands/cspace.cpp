@@ -11,7 +11,7 @@
 #include "apps/cli/args.h"
 #include "apps/cli/command.h"
 #include "apps/cli/output.h"
-#include "cspace/float_topology.h"
+#include "cspace/topology_diff.h"
 #include "cspace/topology.h"
 #include "io/float_json.h"
 #include "io/slice_svg.h"
@@ -139,7 +139,7 @@ int Cspace::run_exact() {
   return 0;
 }
 
-// The float build of the topology (cspace/float_topology.h), for comparison:
+// The float build of the topology (cspace/topology_diff.h), for comparison:
 // JSON with doubles; pictures are drawn by the exact build.
 int Cspace::run_float() {
   if (!svg_dir_.empty() || !dot_.empty() || !range_.empty())

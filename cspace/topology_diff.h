@@ -1,22 +1,9 @@
-// The contact-space topology over orientation in `double` (DESIGN §9): the
-// same events, cells and primary states as the exact pipeline
-// (critical_orientations -> sweep -> primary_states), built from the double
-// approximations of the C-surface coefficients, with real roots found
-// numerically (companion matrix, Eigen's PolynomialSolver) and every sign
-// taken with a stated tolerance. It exists to be benchmarked against the exact
-// build and to show where floating point goes wrong; compare_topologies counts
-// its disagreements (docs/decisions/0007-float-topology.md).
-//
-// Tolerances (all in float_topology.cpp, named k...):
-//   polynomial coefficient  zero if |c| <= 1e-12 x (sum of the absolute values
-//                           of the terms it was computed from)
-//   real root               |Im z| <= 1e-7 max(1, |Re z|), then Newton-polished
-//   equal events            |t1 - t2| <= 1e-7 max(1, |t|) (a double root splits
-//                           by ~ sqrt(2^-53) ~ 1e-8)
-//   at infinity             |t| > 1e9 (phi within 1.2e-7 deg of 180)
-//   on a closed patch       along / length2 in [-1e-9, 1 + 1e-9]
-//   slice points identical  within 1e-6 mm (states)
-// and compare_topologies matches within 1e-6 max(1, |t|) in t and 1e-6 mm.
+// The contact-space topology in doubles, for comparing the two builds
+// (DESIGN §9, docs/decisions/0007): the float build's topology
+// (basic_sweep / basic_primary_states over FloatArithmetic, the same code as
+// the exact build with every number a double and every decision taken with a
+// stated tolerance, cspace/arithmetic.h) and the exact topology rounded to the
+// same form; compare_topologies counts their disagreements.
 #pragma once
 
 #include <cstddef>
@@ -69,38 +56,16 @@ struct FloatState {
   bool t_infinite = false;
 };
 
-struct FloatTopologyStats {
-  // As EventStats: parallel_candidates + triple_candidates (the combinations a
-  // search without pruning would consider, summed over the pieces).
-  std::size_t candidate_events = 0;
-  std::size_t parallel_candidates = 0, triple_candidates = 0;
-  std::size_t pruned_by_applicability = 0;  // not applicable, or the polynomial ~ 0
-  std::size_t pruned_by_box = 0;            // double boxes over the piece apart
-  // Numerical root solves: one per distinct polynomial (cached over pieces
-  // and sub-intervals), closed form for degree 1, companion matrix otherwise.
-  std::size_t root_solves = 0;
-  std::size_t companion_solves = 0;
-  // Roots accepted as real with a nonzero imaginary part (<= the tolerance),
-  // and roots beyond |t| = 1e9 dropped (t = inf is an event there anyway).
-  std::size_t near_real_roots = 0, roots_at_infinity = 0;
-  // Roots dropped because within the merge tolerance of a sub-interval end.
-  std::size_t roots_at_sub_interval_ends = 0;
-  // Roots that passed the double patch check (one per polynomial and root),
-  // before merging; then the distinct events after merging.
-  std::size_t real_events = 0;
-  std::size_t merged_events = 0;
-  std::size_t sub_intervals = 0, pieces = 0;
-};
-
 struct FloatTopology {
   std::vector<FloatEvent> events;  // in the order of phi, t = inf last
   std::vector<FloatCell> cells;    // in the order of phi
   std::vector<FloatState> states;
   std::vector<std::pair<int, int>> adjacency;  // G-Nom edges, a < b, sorted
-  FloatTopologyStats stats;
+  EventStats stats;                            // of the float event search
 };
 
-// progress(done, total) is called after each slice.
+// The float build (basic_sweep<FloatArithmetic>, basic_primary_states) in this
+// form; progress(done, total) is called after each slice.
 FloatTopology float_topology(const ContactModel& model,
                              const std::function<void(std::size_t, std::size_t)>& progress = {});
 
