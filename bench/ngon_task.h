@@ -11,23 +11,28 @@
 
 namespace fineplan::bench {
 
-// Vertices of the moving n-gon: rational points on the circle of radius 20,
-// ((1 - s^2) / (1 + s^2), 2 s / (1 + s^2)) * 20 with s a rational near
+// A convex n-gon with rational vertices on the circle of radius `radius`:
+// ((1 - s^2) / (1 + s^2), 2 s / (1 + s^2)) * radius with s a rational near
 // tan(theta_k / 2), theta_k = pi (2k + 1) / n (never pi for even n, so s is
 // finite). The angles increase with k, so the polygon is convex and CCW.
-inline Polygon moving_ngon(int n) {
+inline Polygon rational_ngon(int n, long radius) {
   constexpr long D = 1000;
   Polygon out;
   for (int k = 0; k < n; ++k) {
     const double theta = std::numbers::pi * (2 * k + 1) / n;
     const Rational s(static_cast<long>(std::lround(std::tan(theta / 2) * D)), D);
     const Rational s2 = s * s;
-    Rational x = 20 * (1 - s2) / (1 + s2), y = 40 * s / (1 + s2);
+    Rational x = radius * (1 - s2) / (1 + s2), y = 2 * radius * s / (1 + s2);
     x.canonicalize();
     y.canonicalize();
     out.push_back({x, y});
   }
   return out;
+}
+
+// Vertices of the moving n-gon of the gonN tasks: radius 20.
+inline Polygon moving_ngon(int n) {
+  return rational_ngon(n, 20);
 }
 
 // A 160 x 50 block whose top (y = 0) has a 44 mm wide, 30 mm deep

@@ -12,7 +12,12 @@
 //   fineplan_topology_bench --once NAME exact|float
 //       runs that one pipeline once, for
 //       `valgrind --tool=callgrind --collect-atstart=no`: only the pipeline is
-//       collected (CALLGRIND_TOGGLE_COLLECT around it).
+//       collected (CALLGRIND_TOGGLE_COLLECT around it);
+//   fineplan_topology_bench --growth MAX_EXACT_S
+//       the topology's CPU time against the number of contacts: a static
+//       rational n-gon of radius 100 (n = 8 ... 256) against the 20 x 10 part of
+//       ../shared/repro/g1_200gon.yaml, the whole circle, exact and float in the
+//       same run (exact skipped after the first n that takes over MAX_EXACT_S).
 //
 // Fixtures: examples/block_corner.yaml; corpus tasks (tests/data/corpus);
 // generated tasks gonN: the moving part a convex N-gon with exact rational
@@ -127,6 +132,49 @@ int once(const std::vector<Fixture>& all, const std::string& name, const std::st
   return 1;
 }
 
+// The static disc n-gon (radius 100, rational vertices) against the 20 x 10
+// part of ../shared/repro/g1_200gon.yaml, the whole circle of orientations.
+std::string disc_task(int n) {
+  std::ostringstream y;
+  y << "format: 1\nstatic:\n  - name: disc\n    vertices: "
+    << polygon_yaml(bench::rational_ngon(n, 100))
+    << "\nmoving:\n  name: part\n  vertices: [[-10, -5], [10, -5], [10, 5], [-10, 5]]\n"
+    << "friction: 0\n";
+  return y.str();
+}
+
+// --growth: the topology's CPU time against the number of contacts, exact and
+// float in the same run, for the disc n-gons n = 8 ... 256; the exact build is
+// not run beyond the first n whose exact time exceeds max_exact_s.
+int growth(double max_exact_s) {
+  std::printf(
+      "| n | contacts | events ex./fl. | states ex./fl. | exact s | float s | exact/float |\n");
+  std::printf("|---:|---:|---|---|---:|---:|---:|\n");
+  bool exact_on = true;
+  for (int n : {8, 16, 32, 64, 128, 256}) {
+    const ContactModel model(parse_task(disc_task(n), "disc" + std::to_string(n)));
+    double t0 = cpu_seconds();
+    const FloatTopology f = float_topology(model);
+    const double float_s = cpu_seconds() - t0;
+    if (!exact_on) {
+      std::printf("| %d | %zu | – / %zu | – / %zu | not run | %.3f | – |\n", n,
+                  model.contacts().size(), f.events.size(), f.states.size(), float_s);
+      std::fflush(stdout);
+      continue;
+    }
+    t0 = cpu_seconds();
+    const Sweep s = sweep(model);
+    const PrimaryStates ps = primary_states(model, s);
+    const double exact_s = cpu_seconds() - t0;
+    std::printf("| %d | %zu | %zu / %zu | %zu / %zu | %.3f | %.3f | %.0f |\n", n,
+                model.contacts().size(), s.events.size(), f.events.size(), ps.states.size(),
+                f.states.size(), exact_s, float_s, exact_s / float_s);
+    std::fflush(stdout);
+    exact_on = exact_s <= max_exact_s;
+  }
+  return 0;
+}
+
 }  // namespace
 
 // One row of the table: filled by the two benchmarks of a fixture.
@@ -188,9 +236,12 @@ int main(int argc, char** argv) {
       only = argv[++i];
     } else if (a == "--once" && i + 2 < argc) {
       return once(fixtures(true), argv[i + 1], argv[i + 2]);
+    } else if (a == "--growth" && i + 1 < argc) {
+      return growth(std::atof(argv[i + 1]));
     } else {
       std::fprintf(stderr,
-                   "usage: %s [--all] [--repeat K] [--only NAME] | --once NAME exact|float\n",
+                   "usage: %s [--all] [--repeat K] [--only NAME] | --once NAME exact|float | "
+                   "--growth MAX_EXACT_S\n",
                    argv[0]);
       return 2;
     }
