@@ -66,6 +66,7 @@
 #include "cspace/contact_model.h"
 #include "cspace/policy.h"
 #include "cspace/slice.h"
+#include "io/task_yaml.h"
 #include "kernel/orientation.h"
 #include "kernel/predicate.h"
 #include "kernel/task.h"

@@ -39,6 +39,7 @@
 
 #include "cspace/classify.h"
 #include "cspace/topology.h"
+#include "io/task_yaml.h"
 #include "kernel/predicate.h"
 #include "kernel/task.h"
 #include "uncertainty/cell_region.h"

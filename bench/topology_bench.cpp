@@ -56,6 +56,7 @@
 #include "cspace/float_topology.h"
 #include "cspace/primary_states.h"
 #include "cspace/sweep.h"
+#include "io/task_yaml.h"
 #include "kernel/predicate.h"
 #include "kernel/task.h"
 

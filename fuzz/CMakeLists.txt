@@ -2,7 +2,7 @@
 # clang; tools/fuzz.sh configures, builds and runs them.
 function(fineplan_fuzzer name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE fineplan::cspace)
+  target_link_libraries(${name} PRIVATE fineplan::io)
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
   # The harnesses alone link libFuzzer's main; the libraries are only
   # instrumented (fuzzer-no-link, top-level CMakeLists.txt).

@@ -25,6 +25,7 @@
 #include "cspace/slice.h"
 #include "cspace/topology.h"
 #include "cspace/validate.h"
+#include "io/task_yaml.h"
 #include "kernel/task.h"
 
 namespace {

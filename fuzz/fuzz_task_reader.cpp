@@ -11,6 +11,7 @@
 
 #include "cspace/contact_model.h"
 #include "cspace/validate.h"
+#include "io/task_yaml.h"
 #include "kernel/task.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

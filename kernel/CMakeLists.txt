@@ -1,5 +1,6 @@
 # fineplan::kernel — exact numbers, orientations, certified rounding,
-# algebraic numbers, the interval filter, task files.
+# algebraic numbers, the interval filter, the task's data
+# (the YAML reader is io/task_yaml; yaml-cpp is not linked here).
 file(GLOB KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 
 # The embedded default task: examples/block_corner.yaml compiled in.
@@ -13,6 +14,3 @@ fineplan_library(kernel
   SOURCES ${KERNEL_SOURCES} ${PROJECT_SOURCE_DIR}/backend/interval.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/default_task.cpp
   DEPS CGAL::CGAL PkgConfig::GMPXX PkgConfig::MPFR)
-# yaml-cpp only behind kernel/task_file.cpp (the reader); tests that read
-# expectation files link it themselves.
-target_link_libraries(fineplan_kernel PRIVATE yaml-cpp)

@@ -1,12 +1,12 @@
 // The task file (INTERFACE §1): what is static, what moves, the orientation
-// window, friction, rho, the uncertainty block, start and goal.
+// window, friction, rho, the uncertainty block, start and goal. It is read
+// by io/task_yaml.h (parse_task, load_task).
 //
 // Every number is an exact Rational read from its text; every orientation an
 // exact Orientation (degrees turned into t = tan(phi/2) within 1e-30).
 #pragma once
 
 #include <array>
-#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -98,15 +98,6 @@ struct Task {
   SourceLocation start_where;
   std::optional<Goal> goal;
 };
-
-// Reads and validates a task file: every refusal of INTERFACE §1 except the
-// one that needs contact geometry (a start configuration that is not free),
-// which cspace/validate.h adds. Throws TaskError.
-// The largest task file load_task reads (16 MiB): larger ones are refused
-// before they are parsed.
-inline constexpr std::uintmax_t kMaxTaskFileBytes = 16u << 20;
-Task load_task(const std::string& path);
-Task parse_task(const std::string& text, const std::string& file_name);
 
 // The embedded default task (examples/block_corner.yaml, compiled in).
 const std::string& default_task_text();

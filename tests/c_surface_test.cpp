@@ -9,6 +9,7 @@
 
 #include "cspace/classify.h"
 #include "cspace/contact_model.h"
+#include "io/task_yaml.h"
 #include "kernel/algebraic.h"
 
 namespace fineplan {

@@ -37,6 +37,7 @@
 #include "cspace/contact_model.h"
 #include "cspace/primary_states.h"
 #include "cspace/sweep.h"
+#include "io/task_yaml.h"
 #include "kernel/algebraic.h"
 #include "kernel/root_number.h"
 #include "kernel/task.h"

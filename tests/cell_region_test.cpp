@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "cspace/topology.h"
+#include "io/task_yaml.h"
 #include "kernel/task.h"
 #include "tests/support/fixtures.h"
 #include "uncertainty/cell_region.h"

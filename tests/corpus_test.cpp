@@ -25,6 +25,7 @@
 #include "cspace/classify.h"
 #include "cspace/contact_model.h"
 #include "cspace/slice.h"
+#include "io/task_yaml.h"
 #include "kernel/algebraic.h"
 #include "kernel/task.h"
 #include "tests/support/answers.h"

@@ -27,6 +27,7 @@
 #include "cspace/classify.h"
 #include "cspace/contact_model.h"
 #include "cspace/slice.h"
+#include "io/task_yaml.h"
 #include "kernel/certified.h"
 #include "kernel/task.h"
 #include "tests/support/fixtures.h"

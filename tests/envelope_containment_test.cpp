@@ -51,6 +51,7 @@
 #include "cspace/contact_model.h"
 #include "cspace/policy.h"
 #include "cspace/topology.h"
+#include "io/task_yaml.h"
 #include "kernel/certified.h"
 #include "kernel/orientation.h"
 #include "kernel/task.h"

@@ -21,6 +21,7 @@
 #include "cspace/c_surface.h"
 #include "cspace/classify.h"
 #include "cspace/topology.h"
+#include "io/task_yaml.h"
 #include "kernel/task.h"
 #include "tests/support/envelope_reference.h"
 #include "uncertainty/envelope.h"

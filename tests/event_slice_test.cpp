@@ -11,6 +11,7 @@
 #include "cspace/classify.h"
 #include "cspace/slice.h"
 #include "io/json_output.h"
+#include "io/task_yaml.h"
 #include "support/fixtures.h"
 #include "support/names.h"
 

@@ -23,6 +23,7 @@
 
 #include "cspace/primary_states.h"
 #include "cspace/sweep.h"
+#include "io/task_yaml.h"
 #include "kernel/task.h"
 #include "tests/support/fixtures.h"
 

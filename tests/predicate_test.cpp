@@ -21,6 +21,7 @@
 #include "backend/interval.h"
 #include "cspace/classify.h"
 #include "cspace/contact_model.h"
+#include "io/task_yaml.h"
 #include "kernel/algebraic.h"
 #include "kernel/predicate.h"
 #include "kernel/task.h"

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "cspace/primary_states.h"
+#include "io/task_yaml.h"
 #include "support/fixtures.h"
 #include "support/names.h"
 

@@ -56,6 +56,7 @@
 #include "cspace/slice.h"
 #include "cspace/sweep.h"
 #include "cspace/validate.h"
+#include "io/task_yaml.h"
 #include "kernel/task.h"
 #include "tests/support/answers.h"
 #include "tests/support/c_vertex_brute.h"

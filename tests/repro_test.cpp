@@ -20,6 +20,7 @@
 #include <sstream>
 #include <string>
 
+#include "io/task_yaml.h"
 #include "kernel/task.h"
 #include "tests/support/contact_oracle.h"
 

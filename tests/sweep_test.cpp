@@ -13,6 +13,7 @@
 
 #include "cspace/sweep.h"
 #include "io/json_output.h"
+#include "io/task_yaml.h"
 #include "support/fixtures.h"
 #include "support/names.h"
 

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "io/task_yaml.h"
 #include "kernel/task.h"
 #include "tests/support/fixtures.h"
 

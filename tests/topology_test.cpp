@@ -17,6 +17,7 @@
 
 #include "cspace/c_edge_curve.h"
 #include "cspace/topology.h"
+#include "io/task_yaml.h"
 #include "kernel/task.h"
 #include "support/fixtures.h"
 #include "support/names.h"

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "io/task_yaml.h"
 #include "kernel/certified.h"
 #include "kernel/task.h"
 #include "tests/support/fixtures.h"

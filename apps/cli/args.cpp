@@ -10,6 +10,7 @@
 #include "apps/cli/output.h"
 #include "cspace/validate.h"
 #include "io/json_output.h"
+#include "io/task_yaml.h"
 #include "kernel/task.h"
 
 namespace fineplan::cli {

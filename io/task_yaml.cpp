@@ -4,6 +4,8 @@
 // parse_orientation, never through double. Every refusal is a TaskError that
 // names the file, the 1-based line and column, the key path (e.g.
 // `static[0].vertices`, `uncertainty.moving_shape`) and what to change.
+#include "io/task_yaml.h"
+
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -19,35 +21,8 @@
 #include <string_view>
 
 #include "kernel/polygon.h"
-#include "kernel/task.h"
 
 namespace fineplan {
-
-namespace {
-
-std::string compose_message(const std::string& file, SourceLocation where, const std::string& key,
-                            const std::string& problem, const std::string& fix) {
-  std::string message = file;
-  if (where.line > 0) {
-    message += ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
-  }
-  message += ": ";
-  if (!key.empty()) message += key + ": ";
-  message += problem;
-  if (!fix.empty()) message += "; " + fix;
-  return message;
-}
-
-}  // namespace
-
-TaskError::TaskError(std::string file, SourceLocation where, std::string key, std::string problem,
-                     std::string fix)
-    : std::runtime_error(compose_message(file, where, key, problem, fix)),
-      file_(std::move(file)),
-      where_(where),
-      key_(std::move(key)),
-      problem_(std::move(problem)),
-      fix_(std::move(fix)) {}
 
 namespace {
 
