@@ -1,4 +1,7 @@
-// Reading and validating task files (INTERFACE §1) with yaml-cpp.
+// Reading task files (INTERFACE §1) with yaml-cpp: the syntax, the keys, the
+// types and the scalar values; the refusals of what the task says (polygons,
+// names, tolerances against edges, goal contacts) are kernel/task_validate.h,
+// which parse_task calls after reading.
 //
 // Every number is read from its scalar text with parse_rational or
 // parse_orientation, never through double. Every refusal is a TaskError that
@@ -15,12 +18,10 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
-#include <regex>
-#include <set>
 #include <sstream>
 #include <string_view>
 
-#include "kernel/polygon.h"
+#include "kernel/task_validate.h"
 
 namespace fineplan {
 
@@ -32,11 +33,11 @@ constexpr const char* kOrientationFix =
     "write degrees (-45, 12.5) or the exact t = tan(phi/2) as t=P/Q or t=inf";
 
 std::string child(const std::string& parent, const std::string& name) {
-  return parent.empty() ? name : parent + "." + name;
+  return SourceMap::child(parent, name);
 }
 
 std::string index(const std::string& parent, std::size_t i) {
-  return parent + "[" + std::to_string(i) + "]";
+  return SourceMap::index(parent, i);
 }
 
 std::string in_quotes(const std::string& text) {
@@ -67,20 +68,6 @@ bool valid_name(const std::string& name) {
   });
 }
 
-// A human-readable length for messages: exact when |ab| is rational.
-std::string describe_length(const Rational& squared) {
-  Integer num = squared.get_num(), den = squared.get_den();
-  if (mpz_perfect_square_p(num.get_mpz_t()) && mpz_perfect_square_p(den.get_mpz_t())) {
-    Integer rn, rd;
-    mpz_sqrt(rn.get_mpz_t(), num.get_mpz_t());
-    mpz_sqrt(rd.get_mpz_t(), den.get_mpz_t());
-    Rational length(rn, rd);
-    length.canonicalize();
-    return "is " + to_decimal(length, 12) + " mm long";
-  }
-  return "has squared length " + to_decimal(squared, 12) + " mm^2";
-}
-
 struct Field {
   std::string name;
   YAML::Node key;
@@ -97,13 +84,6 @@ struct MapView {
     }
     return nullptr;
   }
-};
-
-// A tolerance together with where it was written, for messages.
-struct Sourced {
-  Rational value;
-  std::string key;
-  SourceLocation where;
 };
 
 // Where each document of a YAML stream starts (its root node's mark), without
@@ -150,7 +130,7 @@ class Parser {
  public:
   explicit Parser(std::string file) : file_(std::move(file)) {}
 
-  Task run(const std::string& text);
+  TaskSource run(const std::string& text);
 
  private:
   [[noreturn]] void fail(SourceLocation where, const std::string& key, const std::string& problem,
@@ -166,34 +146,30 @@ class Parser {
   }
 
   MapView map(const YAML::Node& node, const std::string& key,
-              std::initializer_list<const char*> allowed, const std::string& where_text) const;
+              std::initializer_list<const char*> allowed, const std::string& where_text);
   void require(const MapView& view, const std::string& key, const char* name,
                const std::string& fix) const;
   std::vector<YAML::Node> list(const YAML::Node& node, const std::string& key,
-                               std::size_t expected_size, const std::string& what) const;
+                               std::size_t expected_size, const std::string& what);
   Rational number(const YAML::Node& node, const std::string& key) const;
   Rational tolerance(const YAML::Node& node, const std::string& key) const;
   Orientation orientation(const YAML::Node& node, const std::string& key) const;
   std::string name(const YAML::Node& node, const std::string& key) const;
-  Polygon polygon(const YAML::Node& node, const std::string& key, const std::string& owner) const;
-  Configuration configuration(const YAML::Node& node, const std::string& key) const;
-  void check_edges(const Polygon& polygon, const Sourced& eps, const std::string& owner) const;
+  Polygon polygon(const YAML::Node& node, const std::string& key);
+  Configuration configuration(const YAML::Node& node, const std::string& key);
 
   void parse_uncertainty(const YAML::Node& node, Task& task);
   void parse_moving(const YAML::Node& node, Task& task);
   void parse_statics(const YAML::Node& node, Task& task);
-  void parse_goal(const YAML::Node& node, Task& task) const;
-  void check_contact(const YAML::Node& node, const std::string& key, const Task& task) const;
+  void parse_goal(const YAML::Node& node, Task& task);
 
   std::string file_;
-  // Where the global uncertainty entries were written (key path, location).
-  Sourced moving_shape_, moving_feeder_, static_shape_, static_placement_;
-  std::optional<Sourced> static_measurement_;
+  // Where each entry was written: every map entry and list item read.
+  SourceMap source_;
 };
 
 MapView Parser::map(const YAML::Node& node, const std::string& key,
-                    std::initializer_list<const char*> allowed,
-                    const std::string& where_text) const {
+                    std::initializer_list<const char*> allowed, const std::string& where_text) {
   const std::string shown = key.empty() ? "(top level)" : key;
   if (!node.IsMap()) {
     fail(at(node), shown, "expected a map of keys, found " + describe(node),
@@ -222,6 +198,7 @@ MapView Parser::map(const YAML::Node& node, const std::string& key,
            "remove it or correct its spelling; allowed keys are: " + names);
     }
     view.fields.push_back({name, k, it->second});
+    source_.set(path, at(it->second));
   }
   return view;
 }
@@ -233,14 +210,17 @@ void Parser::require(const MapView& view, const std::string& key, const char* na
 }
 
 std::vector<YAML::Node> Parser::list(const YAML::Node& node, const std::string& key,
-                                     std::size_t expected_size, const std::string& what) const {
+                                     std::size_t expected_size, const std::string& what) {
   if (!node.IsSequence() || (expected_size != 0 && node.size() != expected_size)) {
     std::string found = describe(node);
     if (node.IsSequence()) found = "a list of " + std::to_string(node.size());
     fail(at(node), key, "expected " + what + ", found " + found, "write it as " + what);
   }
   std::vector<YAML::Node> items;
-  for (auto it = node.begin(); it != node.end(); ++it) items.push_back(*it);
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    source_.set(index(key, items.size()), at(*it));
+    items.push_back(*it);
+  }
   return items;
 }
 
@@ -299,8 +279,7 @@ std::string Parser::name(const YAML::Node& node, const std::string& key) const {
   return node.Scalar();
 }
 
-Polygon Parser::polygon(const YAML::Node& node, const std::string& key,
-                        const std::string& owner) const {
+Polygon Parser::polygon(const YAML::Node& node, const std::string& key) {
   const std::vector<YAML::Node> items = list(node, key, 0, "a list of vertices [[x, y], ...]");
   Polygon polygon;
   for (std::size_t k = 0; k < items.size(); ++k) {
@@ -308,62 +287,13 @@ Polygon Parser::polygon(const YAML::Node& node, const std::string& key,
     const std::vector<YAML::Node> xy = list(items[k], vkey, 2, "a pair [x, y]");
     polygon.push_back({number(xy[0], index(vkey, 0)), number(xy[1], index(vkey, 1))});
   }
-  const std::size_t n = polygon.size();
-  if (n < 3) {
-    fail(at(node), key, owner + " has " + std::to_string(n) + " vertices",
-         "give at least 3 vertices, counter-clockwise");
-  }
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t next = (k + 1) % n;
-    if (!(polygon[k] == polygon[next])) continue;
-    if (next == 0) {
-      fail(at(items[k]), index(key, k),
-           "the last vertex repeats the first (a zero-length edge " + std::to_string(k) + ")",
-           "remove the last vertex: the polygon closes by itself");
-    }
-    fail(at(items[next]), index(key, next),
-         "vertex " + std::to_string(next) + " repeats vertex " + std::to_string(k) +
-             " (a zero-length edge " + std::to_string(k) + ")",
-         "remove one of the two");
-  }
-  EdgeConflict conflict;
-  if (!is_simple(polygon, &conflict)) {
-    auto edge = [n](std::size_t e) {
-      return "edge " + std::to_string(e) + " (vertex " + std::to_string(e) + " to " +
-             std::to_string((e + 1) % n) + ")";
-    };
-    fail(at(node), key,
-         owner + " is not simple: " + edge(conflict.first) + " and " + edge(conflict.second) +
-             " intersect",
-         "list the vertices of a polygon whose edges meet only at their shared endpoints");
-  }
-  if (twice_signed_area(polygon) < 0) {
-    fail(at(node), key, owner + " is clockwise", "list its vertices counter-clockwise");
-  }
   return polygon;
 }
 
-Configuration Parser::configuration(const YAML::Node& node, const std::string& key) const {
+Configuration Parser::configuration(const YAML::Node& node, const std::string& key) {
   const std::vector<YAML::Node> items = list(node, key, 3, "a configuration [x, y, phi]");
   return {number(items[0], index(key, 0)), number(items[1], index(key, 1)),
           orientation(items[2], index(key, 2))};
-}
-
-// (3.9): the normal bound arcsin(2 eps / l) exists only for 2 eps < l.
-void Parser::check_edges(const Polygon& polygon, const Sourced& eps,
-                         const std::string& owner) const {
-  if (eps.value <= 0) return;
-  const Rational four_eps2 = 4 * eps.value * eps.value;
-  const std::size_t n = polygon.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const Rational length2 = squared_distance(polygon[k], polygon[(k + 1) % n]);
-    if (four_eps2 < length2) continue;
-    fail(eps.where, eps.key,
-         "2 * " + to_decimal(eps.value, 12) + " mm is not shorter than edge " + std::to_string(k) +
-             " of " + owner + ", which " + describe_length(length2) +
-             " (the normal bound arcsin(2 eps / l) does not exist)",
-         "make the tolerance smaller than half the shortest edge it applies to");
-  }
 }
 
 void Parser::parse_uncertainty(const YAML::Node& node, Task& task) {
@@ -378,18 +308,15 @@ void Parser::parse_uncertainty(const YAML::Node& node, Task& task) {
   Uncertainty& u = task.uncertainty;
   for (const Field& f : view.fields) {
     const std::string path = child(key, f.name);
-    auto scalar = [&](Rational& out) {
-      out = tolerance(f.value, path);
-      return Sourced{out, path, at(f.value)};
-    };
+    auto scalar = [&](Rational& out) { out = tolerance(f.value, path); };
     auto triple = [&](auto& out, const std::string& what) {
       const std::vector<YAML::Node> items = list(f.value, path, out.size(), what);
       for (std::size_t i = 0; i < out.size(); ++i) out[i] = tolerance(items[i], index(path, i));
     };
     if (f.name == "moving_shape") {
-      moving_shape_ = scalar(u.moving_shape);
+      scalar(u.moving_shape);
     } else if (f.name == "moving_feeder") {
-      moving_feeder_ = scalar(u.moving_feeder);
+      scalar(u.moving_feeder);
     } else if (f.name == "grasp_slip") {
       scalar(u.grasp_slip);
     } else if (f.name == "grasp_slip_angle") {
@@ -399,16 +326,14 @@ void Parser::parse_uncertainty(const YAML::Node& node, Task& task) {
     } else if (f.name == "robot_orientation") {
       scalar(u.robot_orientation);
     } else if (f.name == "static_shape") {
-      static_shape_ = scalar(u.static_shape);
+      scalar(u.static_shape);
     } else if (f.name == "static_placement") {
-      static_placement_ = scalar(u.static_placement);
+      scalar(u.static_placement);
     } else if (f.name == "static_measurement") {
       if (f.value.IsNull()) {
         u.static_measurement.reset();
       } else {
-        Rational m;
-        static_measurement_ = scalar(m);
-        u.static_measurement = m;
+        u.static_measurement = tolerance(f.value, path);
       }
     } else if (f.name == "force") {
       triple(u.force, "a list [eps_fx, eps_fy, eps_tau] of 3 numbers");
@@ -427,26 +352,7 @@ void Parser::parse_moving(const YAML::Node& node, Task& task) {
   require(view, key, "vertices", "list the moving part's vertices counter-clockwise");
   task.moving.where = at(node);
   task.moving.name = name(view.find("name")->value, "moving.name");
-  task.moving.vertices = polygon(view.find("vertices")->value, "moving.vertices",
-                                 "the moving part " + in_quotes(task.moving.name));
-  check_edges(task.moving.vertices, moving_shape_,
-              "the moving part " + in_quotes(task.moving.name));
-  // (3.15) the feeder's orientation deviation arcsin(2 eps_pp / d_M), d_M the
-  // largest distance between two vertices of the part.
-  if (moving_feeder_.value > 0) {
-    Rational d2(0);
-    const Polygon& p = task.moving.vertices;
-    for (const Point2& a : p)
-      for (const Point2& b : p) d2 = std::max(d2, squared_distance(a, b));
-    if (4 * moving_feeder_.value * moving_feeder_.value >= d2)
-      fail(moving_feeder_.where, moving_feeder_.key,
-           "2 * " + to_decimal(moving_feeder_.value, 12) +
-               " mm is not shorter than the largest distance between two vertices of the moving "
-               "part, which " +
-               describe_length(d2) +
-               " (the orientation bound arcsin(2 eps_pp / d_M) of 3.15 does not exist)",
-           "make the feeder tolerance smaller than half the part's largest vertex distance");
-  }
+  task.moving.vertices = polygon(view.find("vertices")->value, "moving.vertices");
 }
 
 void Parser::parse_statics(const YAML::Node& node, Task& task) {
@@ -456,7 +362,6 @@ void Parser::parse_statics(const YAML::Node& node, Task& task) {
     fail(at(node), key, "the list of static objects is empty",
          "list at least one static object with a name and vertices");
   }
-  std::vector<std::string> name_keys;
   for (std::size_t i = 0; i < items.size(); ++i) {
     const std::string okey = index(key, i);
     const MapView view =
@@ -465,27 +370,14 @@ void Parser::parse_statics(const YAML::Node& node, Task& task) {
     require(view, okey, "vertices", "list the object's vertices counter-clockwise");
     StaticObject object;
     object.where = at(items[i]);
-    const YAML::Node& name_node = view.find("name")->value;
-    object.name = name(name_node, child(okey, "name"));
-    if (object.name == task.moving.name) {
-      fail(at(name_node), child(okey, "name"),
-           "the name " + in_quotes(object.name) + " is already the moving part's name",
-           "give every object a different name");
-    }
-    for (std::size_t j = 0; j < task.statics.size(); ++j) {
-      if (task.statics[j].name == object.name) {
-        fail(at(name_node), child(okey, "name"),
-             "the name " + in_quotes(object.name) + " is already used by static[" +
-                 std::to_string(j) + "]",
-             "give every object a different name");
-      }
-    }
-    const std::string owner = "static object " + in_quotes(object.name);
-    object.vertices = polygon(view.find("vertices")->value, child(okey, "vertices"), owner);
+    object.name = name(view.find("name")->value, child(okey, "name"));
+    object.vertices = polygon(view.find("vertices")->value, child(okey, "vertices"));
 
     // The static_* entries that apply here: the object's own, else the global.
-    Sourced shape = static_shape_, placement = static_placement_;
-    std::optional<Sourced> measurement = static_measurement_;
+    StaticUncertainty& u = object.uncertainty;
+    u.shape = task.uncertainty.static_shape;
+    u.placement = task.uncertainty.static_placement;
+    u.measurement = task.uncertainty.static_measurement;
     if (const Field* f = view.find("uncertainty"); f && !f->value.IsNull()) {
       const std::string ukey = child(okey, "uncertainty");
       const MapView own =
@@ -494,81 +386,20 @@ void Parser::parse_statics(const YAML::Node& node, Task& task) {
       for (const Field& g : own.fields) {
         const std::string path = child(ukey, g.name);
         if (g.name == "static_measurement" && g.value.IsNull()) {
-          measurement.reset();
+          u.measurement.reset();
           continue;
         }
-        Sourced value{tolerance(g.value, path), path, at(g.value)};
-        if (g.name == "static_shape") shape = value;
-        if (g.name == "static_placement") placement = value;
-        if (g.name == "static_measurement") measurement = value;
-      }
-    }
-    object.uncertainty.shape = shape.value;
-    object.uncertainty.placement = placement.value;
-    if (measurement) object.uncertainty.measurement = measurement->value;
-    check_edges(object.vertices, shape, owner);
-    if (measurement) check_edges(object.vertices, *measurement, owner);
-    // Without a measurement the edges move by eps_a = shape + placement (3.24),
-    // and their normal bound arcsin(2 eps_a / l) (4.27, 4.40) needs 2 eps_a < l.
-    if (!measurement && shape.value > 0 && placement.value > 0) {
-      const Sourced& later = placement.where.line > shape.where.line ? placement : shape;
-      check_edges(object.vertices, Sourced{shape.value + placement.value, later.key, later.where},
-                  owner + " (eps_a = static_shape + static_placement, 3.24)");
-    }
-
-    for (std::size_t j = 0; j < task.statics.size(); ++j) {
-      if (interiors_overlap(task.statics[j].vertices, object.vertices)) {
-        fail(object.where, okey,
-             owner + " overlaps static object " + in_quotes(task.statics[j].name) + " (static[" +
-                 std::to_string(j) + "]): their interiors intersect",
-             "move or reshape one of them so that they at most touch");
+        const Rational value = tolerance(g.value, path);
+        if (g.name == "static_shape") u.shape = value;
+        if (g.name == "static_placement") u.placement = value;
+        if (g.name == "static_measurement") u.measurement = value;
       }
     }
     task.statics.push_back(std::move(object));
   }
 }
 
-void Parser::check_contact(const YAML::Node& node, const std::string& key, const Task& task) const {
-  static const std::regex pattern(
-      "(v|e)(0|[1-9][0-9]{0,8})/([A-Za-z0-9_-]+)\\.(v|e)(0|[1-9][0-9]{0,8})");
-  const std::string fix =
-      "name a basic contact `vI/OBJ.eJ` (vertex I of the moving part on edge J of OBJ) or "
-      "`eI/OBJ.vJ` (edge I of the moving part on vertex J of OBJ)";
-  if (!node.IsScalar())
-    fail(at(node), key, "expected a contact name, found " + describe(node), fix);
-  const std::string text = node.Scalar();  // NOLINT(performance-unnecessary-copy-initialization)
-  std::smatch m;
-  if (!std::regex_match(text, m, pattern) || m[1] == m[4]) {
-    fail(at(node), key, in_quotes(text) + " is not a basic-contact name", fix);
-  }
-  const std::size_t moving_index = std::stoul(m[2]);
-  const std::string object = m[3];
-  const std::size_t static_index = std::stoul(m[5]);
-  const StaticObject* target = nullptr;
-  for (const StaticObject& s : task.statics) {
-    if (s.name == object) target = &s;
-  }
-  if (!target) {
-    fail(at(node), key, "there is no static object " + in_quotes(object),
-         "use the name of one of the static objects");
-  }
-  const bool vertex_first = m[1] == "v";
-  const std::size_t nm = task.moving.vertices.size(), ns = target->vertices.size();
-  if (moving_index >= nm) {
-    fail(at(node), key,
-         std::string("the moving part has no ") + (vertex_first ? "vertex " : "edge ") +
-             std::to_string(moving_index),
-         "use an index from 0 to " + std::to_string(nm - 1));
-  }
-  if (static_index >= ns) {
-    fail(at(node), key,
-         "static object " + in_quotes(object) + " has no " + (vertex_first ? "edge " : "vertex ") +
-             std::to_string(static_index),
-         "use an index from 0 to " + std::to_string(ns - 1));
-  }
-}
-
-void Parser::parse_goal(const YAML::Node& node, Task& task) const {
+void Parser::parse_goal(const YAML::Node& node, Task& task) {
   const std::string key = "goal";
   const MapView view = map(node, key, {"configuration", "contacts"}, "in the goal");
   const Field* conf = view.find("configuration");
@@ -590,21 +421,19 @@ void Parser::parse_goal(const YAML::Node& node, Task& task) const {
       fail(at(contacts->value), ckey, "the list of goal contacts is empty",
            "name at least one basic contact, e.g. v0/OBJ.e1");
     }
+    // The names themselves are checked by validate (kernel/task_validate.h).
     for (std::size_t i = 0; i < items.size(); ++i) {
-      const std::string ikey = index(ckey, i);
-      check_contact(items[i], ikey, task);
-      const std::string& text = items[i].Scalar();
-      if (std::find(goal.contacts.begin(), goal.contacts.end(), text) != goal.contacts.end()) {
-        fail(at(items[i]), ikey, "the contact " + text + " is listed twice",
-             "list each contact once");
+      if (!items[i].IsScalar()) {
+        fail(at(items[i]), index(ckey, i), "expected a contact name, found " + describe(items[i]),
+             kContactNameFix);
       }
-      goal.contacts.push_back(text);
+      goal.contacts.push_back(items[i].Scalar());
     }
   }
   task.goal = std::move(goal);
 }
 
-Task Parser::run(const std::string& text) {
+TaskSource Parser::run(const std::string& text) {
   YAML::Node root;
   DocumentRoots documents;
   try {
@@ -705,13 +534,19 @@ Task Parser::run(const std::string& text) {
     task.start_where = at(f->value);
   }
   if (const Field* f = view.find("goal")) parse_goal(f->value, task);
-  return task;
+  return {std::move(task), std::move(source_)};
 }
 
 }  // namespace
 
-Task parse_task(const std::string& text, const std::string& file_name) {
+TaskSource read_task_yaml(const std::string& text, const std::string& file_name) {
   return Parser(file_name).run(text);
+}
+
+Task parse_task(const std::string& text, const std::string& file_name) {
+  TaskSource read = read_task_yaml(text, file_name);
+  validate(read.task, read.source);
+  return std::move(read.task);
 }
 
 Task load_task(const std::string& path) {
