@@ -15,6 +15,7 @@
 
 #include "io/task_yaml.h"
 #include "kernel/task.h"
+#include "kernel/task_validate.h"
 #include "tests/support/fixtures.h"
 
 namespace fineplan {
@@ -362,6 +363,36 @@ TEST(TaskFile, GoalContactsWithinRange) {
       parse_task(kBase + "goal: {contacts: [v3/table.e3, e0/table.v0, e3/table.v3]}\n", "g.yaml");
   EXPECT_EQ(task.goal->contacts.size(), 3u);
   EXPECT_EQ(task.goal->where.line, 8);
+}
+
+// The reader and validate apart (io/task_yaml.h, kernel/task_validate.h):
+// read_task_yaml takes a clockwise part, validate refuses it with the message
+// of parse_task, at the place the source map recorded.
+TEST(TaskFile, ReadThenValidate) {
+  const std::string clockwise =
+      "format: 1\n"
+      "static:\n"
+      "  - name: table\n"
+      "    vertices: [[0, 0], [100, 0], [100, 10], [0, 10]]\n"
+      "moving:\n"
+      "  name: block\n"
+      "  vertices: [[-5, -5], [-5, 5], [5, 5], [5, -5]]\n";
+  const TaskSource read = read_task_yaml(clockwise, "cw.yaml");
+  EXPECT_EQ(read.task.moving.vertices.size(), 4u);
+  EXPECT_EQ(read.source.at("moving.vertices").line, 7);
+  EXPECT_EQ(read.source.at("moving.vertices").column, 13);
+  EXPECT_EQ(read.source.at("static[0].vertices[1]").line, 4);
+  EXPECT_EQ(read.source.at("static[0].vertices[1]").column, 24);
+  EXPECT_FALSE(read.source.contains("uncertainty.moving_shape"));
+  EXPECT_EQ(read.source.at("uncertainty.moving_shape").line, 0);
+  const TaskError direct = refusal(clockwise, "cw.yaml");
+  EXPECT_EQ(direct.key(), "moving.vertices");
+  try {
+    validate(read.task, read.source);
+    FAIL() << "validate accepted a clockwise part";
+  } catch (const TaskError& e) {
+    EXPECT_STREQ(e.what(), direct.what());
+  }
 }
 
 TEST(TaskFile, UnreadableFileIsRefusedWithoutLine) {
