@@ -1,6 +1,7 @@
 # fineplan::kernel — exact numbers, orientations, certified rounding,
-# algebraic numbers, the interval filter, the task's data
-# (the YAML reader is io/task_yaml; yaml-cpp is not linked here).
+# algebraic numbers, the interval filter, the task's data and the refusals
+# that need only its polygons, names and tolerances (task_validate). The YAML
+# reader is io/task_yaml: yaml-cpp is not linked here.
 file(GLOB KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 
 # The embedded default task: examples/block_corner.yaml compiled in.
