@@ -61,6 +61,7 @@
 #include "cspace/primary_states.h"
 #include "cspace/sweep.h"
 #include "cspace/topology_diff.h"
+#include "io/task_yaml.h"
 #include "kernel/predicate.h"
 #include "kernel/task.h"
 
