@@ -51,10 +51,10 @@
 
 #include "cspace/classify.h"
 #include "cspace/contact_model.h"
-#include "cspace/topology_diff.h"
 #include "cspace/primary_states.h"
 #include "cspace/slice.h"
 #include "cspace/sweep.h"
+#include "cspace/topology_diff.h"
 #include "cspace/validate.h"
 #include "io/task_yaml.h"
 #include "kernel/task.h"
