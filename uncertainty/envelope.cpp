@@ -35,14 +35,6 @@ std::optional<Rational> tan_half_up(const Rational& x, const Rational& slack) {
   return simplest_rational(up, up + slack / 4);
 }
 
-// Rational turns just outside an exact orientation of the topology.
-Turn outer_turn(const OrientationValue& v, bool lower, bool minus_infinity = false) {
-  if (minus_infinity || v.infinite) return Turn{Rational(1), Rational(0)};
-  if (auto q = v.t.rational_value()) return Turn::from_t(*q);
-  auto [lo, hi] = v.t.bounds(Rational(1, Integer("1000000000000000000000000")));
-  return Turn::from_t(lower ? lo : hi);
-}
-
 // Is orientation value v inside the span of state s (closed, circular)?
 bool span_meets(const PrimaryState& s, const OrientationValue& v) {
   if (s.whole_circle) return true;
@@ -279,6 +271,13 @@ Rational extent_upper(const Turn& from, const Turn& to, const Rational& slack) {
 }
 
 }  // namespace
+
+Turn outer_turn(const OrientationValue& v, bool lower, bool minus_infinity) {
+  if (minus_infinity || v.infinite) return Turn{Rational(1), Rational(0)};
+  if (auto q = v.t.rational_value()) return Turn::from_t(*q);
+  auto [lo, hi] = v.t.bounds(Rational(1, Integer("1000000000000000000000000")));
+  return Turn::from_t(lower ? lo : hi);
+}
 
 Rational default_envelope_slack(const Task& task) {
   const Uncertainty& u = task.uncertainty;

@@ -86,6 +86,11 @@ Rational default_envelope_slack(const Task& task);
 Envelopes envelopes(const ContactModel& model, const Topology& topo, Variant variant,
                     const Rational& slack);
 
+// A rational rotation just outside an exact orientation of the topology:
+// below it when `lower` (above otherwise), exactly it when it is rational;
+// 180 deg when it is t = inf or `minus_infinity` (phi = -180 deg).
+Turn outer_turn(const OrientationValue& v, bool lower, bool minus_infinity = false);
+
 // The rotations of the arc at observed orientation phi: [phi - tau, phi + tau].
 TurnRange arc_at(const ContactEnvelope& env, const Turn& phi);
 
