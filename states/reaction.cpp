@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <optional>
 
 #include "uncertainty/envelope.h"
 
@@ -36,6 +37,36 @@ const Point2& vertex(const Polygon& poly, int i) {
 Point2 plus_minus(const Point2& n, const Rational& k) {
   const Point2 j = perp(n);
   return {n.x + k * j.x, n.y + k * j.y};
+}
+
+bool has_contact(const ContactModel& model, const std::vector<int>& contacts, ContactType type,
+                 int moving, int object, int fixed) {
+  return std::any_of(contacts.begin(), contacts.end(), [&](int id) {
+    const BasicContact& c = model.contacts()[static_cast<std::size_t>(id)];
+    return c.type == type && c.moving == moving && c.object == object && c.fixed == fixed;
+  });
+}
+
+// The moving vertex K at which the static vertex of the type-2 contact `c`
+// (edge [b_I, b_I+1] on static vertex a_J) must lie when all of `contacts`
+// occur: K an end of edge I, and either a_J also on the other moving edge at K,
+// or b_K on both static edges at a_J (two consecutive edges of a simple
+// polygon meet only at their common vertex). nullopt when no end is pinned.
+std::optional<int> pinned_end(const ContactModel& model, const std::vector<int>& contacts,
+                              const BasicContact& c) {
+  const Task& task = model.task();
+  const int n = static_cast<int>(task.moving.vertices.size());
+  const int m = static_cast<int>(task.statics[static_cast<std::size_t>(c.object)].vertices.size());
+  for (int k : {c.moving, (c.moving + 1) % n}) {
+    const int other_edge = k == c.moving ? (c.moving + n - 1) % n : k;
+    if (has_contact(model, contacts, ContactType::EdgeOnVertex, other_edge, c.object, c.fixed))
+      return k;
+    if (has_contact(model, contacts, ContactType::VertexOnEdge, k, c.object,
+                    (c.fixed + m - 1) % m) &&
+        has_contact(model, contacts, ContactType::VertexOnEdge, k, c.object, c.fixed))
+      return k;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -120,7 +151,9 @@ Cone nominal_reaction(const ContactModel& model, const std::vector<int>& contact
       const Point2& b1 = vertex(part, c.moving);
       const Point2& b2 = vertex(part, c.moving + 1);
       const Point2 n{b1.y - b2.y, b2.x - b1.x};  // -nu_b = -(g_y, -g_x)
-      for (const Point2* z : {&b1, &b2})
+      std::vector<const Point2*> points{&b1, &b2};
+      if (auto k = pinned_end(model, contacts, c)) points = {&vertex(part, *k)};
+      for (const Point2* z : points)
         for (const Rational& k : {Rational(-mu), mu})
           gens.push_back(wrench(*z, plus_minus(n, k), rho));
     }

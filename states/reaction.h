@@ -16,7 +16,10 @@
 //   type 2 (moving edge [b1, b2] on a static vertex): the direction is fixed,
 //     -nu_b +- mu J nu_b, and the point slides along the edge: the cone of the
 //     four generators W_z(-nu_b +- mu J nu_b), z in {b1, b2} (Fig. 5.8; the
-//     whole edge, which STATES.md A28 allows as the outer choice).
+//     whole edge, which STATES.md A28 allows as the outer choice), or the one
+//     end b_K where the contact set pins the static vertex (a vertex on a
+//     vertex: the static vertex on both moving edges at b_K, or b_K on both
+//     static edges at the static vertex).
 // Both are certified supersets (STATES.md D1): the rotating directions are
 // taken at the ends of sub-ranges of at most 90 degrees (every direction of
 // the sub-range lies in the cone of its ends), and a piece's ends are rational

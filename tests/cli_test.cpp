@@ -247,6 +247,52 @@ TEST(Cli, CspaceOfARefusedTaskWritesNothing) {
   fs::remove_all(d);
 }
 
+TEST(Cli, StatesListsEveryPrimaryStateWithItsNominalReactionCones) {
+  Outcome c = run_json("fineplan", "cspace default");
+  Outcome r = run_json("fineplan", "states default");
+  ASSERT_EQ(c.status, 0) << c.out;
+  ASSERT_EQ(r.status, 0) << r.out;
+  auto topo = nlohmann::json::parse(c.out), j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["frame"], "gripper");
+  ASSERT_EQ(j["states"].size(), topo["states"].size());
+  // The goal (50, 25, 0): the block flush in the corner. The floor pushes up
+  // along the block's bottom edge and the wall pushes right along its left
+  // edge, so (0, 1, 0) and (1, 0, 0) are reaction directions there; nothing
+  // pulls, so (0, -1, 0) is not.
+  Outcome goal = run_json("fineplan", "locate default 50 25 0");
+  const int id = nlohmann::json::parse(goal.out)["state"]["id"].get<int>();
+  const auto& s = j["states"][static_cast<std::size_t>(id)];
+  EXPECT_EQ(s["kind"], "primary");
+  EXPECT_EQ(s["contacts"], topo["states"][static_cast<std::size_t>(id)]["contacts"]);
+  ASSERT_GE(s["pieces"].size(), 1u);
+  auto inside = [](const nlohmann::json& cone, std::array<long, 3> x) {
+    for (const auto& a : cone["normals"]) {
+      long dot = 0;
+      for (std::size_t i = 0; i < 3; ++i) dot += std::stol(a[i].get<std::string>()) * x[i];
+      if (dot < 0) return false;
+    }
+    return true;
+  };
+  for (const auto& p : s["pieces"]) {
+    const auto& cone = p["reaction_nominal"];
+    EXPECT_TRUE(p.contains("cell") || p.contains("event"));
+    EXPECT_EQ(p["orientations"].size(), 2u);
+    EXPECT_TRUE(inside(cone, {0, 1, 0})) << cone;
+    EXPECT_TRUE(inside(cone, {1, 0, 0})) << cone;
+    EXPECT_FALSE(inside(cone, {0, -1, 0})) << cone;
+    EXPECT_TRUE(cone["pointed"].get<bool>());
+  }
+  Outcome table = run("fineplan", "states default --json /dev/null");
+  EXPECT_NE(table.out.find("DGr_n"), std::string::npos) << table.out;
+  fs::path d = temp_dir();
+  write(d / "bad.yaml", kClockwise);
+  Outcome bad =
+      run("fineplan", "states " + (d / "bad.yaml").string() + " --json " + (d / "s.json").string());
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_FALSE(fs::exists(d / "s.json"));
+  fs::remove_all(d);
+}
+
 TEST(Cli, LocateTheGoal) {
   Outcome r = run_json("fineplan", "locate default 50 25 0");
   ASSERT_EQ(r.status, 0) << r.out;

@@ -2,7 +2,8 @@
 # The main job: build (release, exact arithmetic) and compute the certified
 # contact-space topology of the embedded default task (examples/block_corner.yaml)
 # over its orientation window — critical orientations, cells, primary states,
-# G-Nom — with pictures, and the uncertainty envelopes of every contact, into out/.
+# G-Nom — with pictures, the uncertainty envelopes of every contact, and the
+# table of the states with their nominal reaction cones (chapter 5), into out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/deps.sh
@@ -15,5 +16,7 @@ build/release/apps/fineplan cspace default --json out/cspace.json --svg out/cspa
 echo "where the goal (50, 25, 0) lies:"
 build/release/apps/fineplan locate default 50 25 0
 build/release/apps/fineplan uncertainty default --json out/uncertainty.json --svg out/uncertainty
+build/release/apps/fineplan states default --json out/states.json
 echo "fineplan: topology in out/cspace.json; G-Nom in out/gnom.svg; slices in out/cspace/;"
-echo "          envelopes and cell regions in out/uncertainty.json; pictures in out/uncertainty/"
+echo "          envelopes and cell regions in out/uncertainty.json; pictures in out/uncertainty/;"
+echo "          states with their nominal reaction cones in out/states.json"

@@ -41,5 +41,6 @@ std::unique_ptr<Command> make_uncertainty();
 std::unique_ptr<Command> make_member();
 std::unique_ptr<Command> make_partition();
 std::unique_ptr<Command> make_motion();
+std::unique_ptr<Command> make_states();
 
 }  // namespace fineplan::cli

@@ -1,0 +1,81 @@
+// fineplan states TASK [--json F]: the states of the task (thesis chapter 5):
+// every primary state with its contact set, order, kind and orientation
+// pieces, and per piece its nominal reaction directions DGr_n (5.3.2) as an
+// exact cone in the gripper frame.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "apps/cli/args.h"
+#include "apps/cli/command.h"
+#include "apps/cli/output.h"
+#include "cspace/topology.h"
+#include "io/states_output.h"
+#include "states/reaction.h"
+
+namespace fineplan::cli {
+namespace {
+
+class States final : public Command {
+ public:
+  const char* name() const override { return "states"; }
+  const char* help() const override {
+    return "the states of the task: contact sets, pieces, nominal reaction cones (chapter 5)";
+  }
+  bool exact_only() const override { return true; }
+  void declare(CLI::App& sub) override {
+    task_.declare(sub);
+    sub.add_option("--json", json_, "write the JSON here instead of standard output");
+    timeout_.declare(sub);
+  }
+  int run() override;
+
+ private:
+  TaskArg task_;
+  std::string json_;
+  TimeoutArg timeout_;
+};
+
+int States::run() {
+  timeout_.arm();
+  OutputPlan out;
+  out.file(json_, "--json");
+  ContactModel model = load_model(task_.path);
+  if (!model.task().rho_given)
+    std::cerr << "fineplan: warning: " << model.task().file
+              << " gives no rho; torques are divided by rho = 1 mm (add `rho: LENGTH` to the "
+                 "task, thesis 2.4.2)\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  Topology topo;
+  {
+    set_activity("computing the contact-space slices of " + task_.path);
+    Progress bar("fineplan states: slices");
+    topo = topology(model, [&](std::size_t d, std::size_t t) { bar(d, t); });
+  }
+  set_activity("computing the nominal reaction cones of " + task_.path);
+  const auto reactions = nominal_reactions(model, topo);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  set_activity("writing the outputs of " + task_.path);
+  const std::string json = states_json(model, topo, reactions).dump(1) + "\n";
+  if (!json_.empty()) out.put(json_, json);
+  out.commit();
+  std::ostream& human = json_.empty() ? std::cerr : std::cout;
+  if (json_.empty()) print_result(json);
+  human << states_table(model, topo, reactions);
+  char line[96];
+  std::snprintf(line, sizeof line, "time: %.2f s\n", seconds);
+  human << line;
+  if (!json_.empty()) human << "wrote: " << json_ << "\n";
+  return 0;
+}
+
+}  // namespace
+
+std::unique_ptr<Command> make_states() {
+  return std::make_unique<States>();
+}
+
+}  // namespace fineplan::cli

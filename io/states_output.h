@@ -1,0 +1,30 @@
+// The JSON and the table of `fineplan states` (issue 12): every primary state
+// with its contact set, order, kind and orientation pieces, and per piece the
+// nominal reaction directions DGr_n (5.3.2) as a cone with exact rational
+// generators and facet normals, in the gripper frame.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cspace/topology.h"
+#include "states/cone.h"
+#include "states/reaction.h"
+
+namespace fineplan {
+
+// {"generators": [[P, Q, R], ...], "normals": [...], "dimension": D, "pointed": B}
+nlohmann::json cone_json(const Cone& cone);
+
+// {"frame": "gripper", "friction", "rho", "states": [state_json(...) + {"kind",
+//  "pieces": [{"cell" | "event", "orientations": [O1, O2], "reaction_nominal": CONE}]}]}
+nlohmann::json states_json(const ContactModel& model, const Topology& topo,
+                           const std::vector<std::vector<ReactionPiece>>& reactions);
+
+// One line a state: id, kind, order, dimension, pieces, the nominal reaction
+// cone's shape and generator count over its pieces, contacts.
+std::string states_table(const ContactModel& model, const Topology& topo,
+                         const std::vector<std::vector<ReactionPiece>>& reactions);
+
+}  // namespace fineplan
