@@ -30,19 +30,19 @@
 // C-surface outside. Tightness on the same fixtures: points of every cut's
 // boundary are realizable within r + slack, and points 1e-6 mm beyond it are
 // not (tests/support/envelope_reference.h).
+//
+// The model of reality (the deviations, their bounds, the real task and the
+// real contact positions) is tests/support/deviated_world.h.
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <numbers>
 #include <optional>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -55,6 +55,7 @@
 #include "kernel/certified.h"
 #include "kernel/orientation.h"
 #include "kernel/task.h"
+#include "tests/support/deviated_world.h"
 #include "tests/support/envelope_reference.h"
 #include "tests/support/fixtures.h"
 #include "tests/support/rationals.h"
@@ -73,11 +74,24 @@
 namespace fineplan {
 namespace {
 
+using namespace testing_support::point_ops;
+using testing_support::contact_position;
+using testing_support::deviated_task;
+using testing_support::Deviation;
+using testing_support::deviation_bounds;
+using testing_support::DeviationBounds;
+using testing_support::draw_deviation;
 using testing_support::Fixture;
 using testing_support::frac;
 using testing_support::ParamName;
-using testing_support::pow10_inv;
+using testing_support::polygon_string;
 using testing_support::q;
+using testing_support::really_occurs;
+using testing_support::Sampler;
+using testing_support::scaled_tolerances;
+using testing_support::tan_half_below;
+using testing_support::with_tolerances;
+using testing_support::zero_tolerances;
 
 #ifdef FINEPLAN_ENVELOPE_SANITIZED
 constexpr bool kSanitized = true;
@@ -92,27 +106,8 @@ constexpr long kDraws = kSanitized ? 2000 : 100000;
 constexpr double kSeconds = kSanitized ? 0 : 60;
 
 // ---------------------------------------------------------------------------
-// Exact geometry.
-
-Point2 add(const Point2& a, const Point2& b) {
-  return {a.x + b.x, a.y + b.y};
-}
-Point2 sub(const Point2& a, const Point2& b) {
-  return {a.x - b.x, a.y - b.y};
-}
-Point2 scale(const Rational& k, const Point2& a) {
-  return {k * a.x, k * a.y};
-}
-Rational cross(const Point2& a, const Point2& b) {
-  return a.x * b.y - a.y * b.x;
-}
-Rational norm2(const Point2& a) {
-  return a.x * a.x + a.y * a.y;
-}
-const Point2& at(const Polygon& poly, int i) {
-  const auto n = static_cast<int>(poly.size());
-  return poly[static_cast<std::size_t>(((i % n) + n) % n)];
-}
+// Orientations (the deviations, the real task and the real contacts are in
+// tests/support/deviated_world.h).
 
 Orientation orientation_of(const Turn& t) {
   if (sign(t.w) == 0) return Orientation::infinity();
@@ -151,238 +146,6 @@ bool in_window(const Task& task, const Orientation& phi) {
   if (!task.orientation_window) return true;
   const auto& w = *task.orientation_window;
   return w[0] <= phi && phi <= w[1];
-}
-
-std::string polygon_string(const Polygon& poly) {
-  std::ostringstream out;
-  out << "[";
-  for (std::size_t i = 0; i < poly.size(); ++i)
-    out << (i > 0 ? ", " : "") << "[" << to_string(poly[i].x) << ", " << to_string(poly[i].y)
-        << "]";
-  out << "]";
-  return out.str();
-}
-
-// ---------------------------------------------------------------------------
-// Random exact deviations.
-
-// A rational just below a certified lower bound of tan(eps / 2), eps in
-// degrees (within 1e-9 of it): |t| <= it is a rotation by at most eps.
-Rational tan_half_below(const Rational& eps_deg) {
-  if (sign(eps_deg) <= 0) return 0;
-  const Rational lo = tan_half_degrees_bounds(eps_deg).lo;
-  return simplest_rational(lo * (1 - pow10_inv(9)), lo);
-}
-
-class Sampler {
- public:
-  explicit Sampler(unsigned long seed) : rng_(seed) {}
-  std::mt19937_64& rng() { return rng_; }
-  long below(long n) { return static_cast<long>(rng_() % static_cast<unsigned long>(n)); }
-  bool chance(long one_in) { return below(one_in) == 0; }
-  double uniform(double lo, double hi) {
-    return std::uniform_real_distribution<double>(lo, hi)(rng_);
-  }
-  // A rational in [0, 1]; 0 and 1 each with probability ~1/8 (the bounds).
-  Rational unit() {
-    const long k = below(1200);
-    if (k < 150) return 0;
-    if (k < 300) return 1;
-    return frac(k - 300, 900);
-  }
-  Rational signed_unit() { return chance(2) ? unit() : Rational(-unit()); }
-  // A rational point of the closed disc of radius r about the origin. One in
-  // four is on the circle in one of twelve fixed directions (axes and 3-4-5),
-  // the extreme deviations; the others have a rational direction and radius.
-  Point2 in_disc(const Rational& r) {
-    if (sign(r) == 0) return {Rational(0), Rational(0)};
-    if (chance(4)) {
-      static constexpr std::array<int, 24> kDirections{5, 0,  0,  5,  -5, 0, 0,  -5, 3, 4,  -3, 4,
-                                                       3, -4, -3, -4, 4,  3, -4, 3,  4, -3, -4, -3};
-      const auto d = static_cast<std::size_t>(2 * below(12));
-      return {r * frac(kDirections[d], 5), r * frac(kDirections[d + 1], 5)};
-    }
-    const Rational t = frac(below(4001) - 2000, 997);
-    const Rational m = r * unit();
-    const Rational den = 1 + t * t;
-    return {m * (1 - t * t) / den, m * 2 * t / den};
-  }
-  // tan(angle / 2) of a rotation by at most eps_deg degrees: |t| <= a rational
-  // just below a certified lower bound of tan(eps / 2) (within 1e-9 of it).
-  const Rational& t_max(const Rational& eps_deg) {
-    auto it = t_max_.find(eps_deg);
-    if (it == t_max_.end()) it = t_max_.emplace(eps_deg, tan_half_below(eps_deg)).first;
-    return it->second;
-  }
-  Rational within_degrees(const Rational& eps_deg) { return t_max(eps_deg) * signed_unit(); }
-
- private:
-  std::mt19937_64 rng_;
-  std::map<Rational, Rational> t_max_;
-};
-
-// ---------------------------------------------------------------------------
-// Tasks with tolerances.
-
-bool has_tolerances(const Task& t) {
-  const Uncertainty& u = t.uncertainty;
-  for (const Rational* x :
-       {&u.moving_shape, &u.moving_feeder, &u.grasp_slip, &u.grasp_slip_angle, &u.robot_position,
-        &u.robot_orientation, &u.static_shape, &u.static_placement})
-    if (sign(*x) != 0) return true;
-  return false;
-}
-
-Rational min_edge2(const Polygon& poly) {
-  std::optional<Rational> m;
-  for (int i = 0; i < static_cast<int>(poly.size()); ++i) {
-    const Rational l2 = norm2(sub(at(poly, i + 1), at(poly, i)));
-    if (!m || l2 < *m) m = l2;
-  }
-  return *m;
-}
-
-// The position tolerances (mm) multiplied by `length`, the angles by `angle`.
-Task scaled_tolerances(Task t, const Rational& length, const Rational& angle) {
-  Uncertainty& u = t.uncertainty;
-  for (Rational* x : {&u.moving_shape, &u.moving_feeder, &u.grasp_slip, &u.robot_position,
-                      &u.static_shape, &u.static_placement})
-    *x *= length;
-  if (u.static_measurement) *u.static_measurement *= length;
-  u.grasp_slip_angle *= angle;
-  u.robot_orientation *= angle;
-  for (StaticObject& o : t.statics) {
-    o.uncertainty.shape *= length;
-    o.uncertainty.placement *= length;
-    if (o.uncertainty.measurement) *o.uncertainty.measurement *= length;
-  }
-  return t;
-}
-
-// A fixture with tolerances: its own when it has some, else the values below,
-// halved until 4 eps < every edge (4 eps_a for static, 4 eps_v for the part).
-Task tolerant(Task t) {
-  if (has_tolerances(t)) return t;
-  Uncertainty& u = t.uncertainty;
-  u.moving_shape = q("0.05");
-  u.moving_feeder = q("0.1");
-  u.grasp_slip = q("0.05");
-  u.grasp_slip_angle = q("0.1");
-  u.robot_position = q("0.05");
-  u.robot_orientation = q("0.05");
-  u.static_shape = q("0.05");
-  u.static_placement = q("0.1");
-  u.static_measurement.reset();
-  for (StaticObject& o : t.statics) o.uncertainty = {u.static_shape, u.static_placement, {}};
-  Rational f(1);
-  auto fits = [&] {
-    const Rational ev = f * u.moving_shape, ea = f * (u.static_shape + u.static_placement);
-    if (16 * ev * ev >= min_edge2(t.moving.vertices)) return false;
-    for (const StaticObject& o : t.statics)
-      if (16 * ea * ea >= min_edge2(o.vertices)) return false;
-    return true;
-  };
-  while (!fits()) f /= 2;
-  return scaled_tolerances(std::move(t), f, 1);
-}
-
-Task zero_tolerances(Task t) {
-  t.uncertainty = Uncertainty{};
-  for (StaticObject& o : t.statics) o.uncertainty = {};
-  return t;
-}
-
-// ---------------------------------------------------------------------------
-// Reality: one draw of every deviation of chapter 3.
-
-// The bounds of the deviations, read from the task's tolerances (thesis
-// chapter 3), not from the library's compositions.
-struct Bounds {
-  std::vector<Rational> eps_a;  // per static object: shape + placement (3.24), or measured (3.25)
-  Rational eps_v;               // moving_shape (3.8)
-  Rational eps_pg;              // robot_position + moving_feeder + grasp_slip (3.29)
-  Rational eps_pr;              // robot_position (3.10)
-  Rational eps_phi_g_deg;       // robot_orientation + grasp_slip_angle (3.30)
-  Rational eps_phi_r_deg;       // robot_orientation (3.11)
-};
-
-Bounds bounds_of(const Task& task) {
-  const Uncertainty& u = task.uncertainty;
-  Bounds b;
-  for (const StaticObject& o : task.statics) {
-    const StaticUncertainty& s = o.uncertainty;
-    b.eps_a.push_back(s.measurement ? *s.measurement : Rational(s.shape + s.placement));
-  }
-  b.eps_v = u.moving_shape;
-  b.eps_pg = u.robot_position + u.moving_feeder + u.grasp_slip;
-  b.eps_pr = u.robot_position;
-  b.eps_phi_g_deg = u.robot_orientation + u.grasp_slip_angle;
-  b.eps_phi_r_deg = u.robot_orientation;
-  return b;
-}
-
-struct World {
-  std::vector<Polygon> statics;  // real static vertices
-  Polygon part;                  // real part vertices in the gripper frame: R(dg) (b + dv) + pg
-  int turn = 0;                  // the part's rotation in the gripper: +-1 at the bound, else 0
-};
-
-// turn: the part's rotation in the gripper at +eps_phi_g (1), -eps_phi_g (-1)
-// or drawn (0).
-World draw_world(const Task& task, const Bounds& b, Sampler& s, int turn) {
-  World w;
-  w.turn = turn;
-  for (std::size_t o = 0; o < task.statics.size(); ++o) {
-    Polygon a = task.statics[o].vertices;
-    for (Point2& v : a) v = add(v, s.in_disc(b.eps_a[o]));
-    w.statics.push_back(std::move(a));
-  }
-  const Rational t_g =
-      turn != 0 ? Rational(turn * s.t_max(b.eps_phi_g_deg)) : s.within_degrees(b.eps_phi_g_deg);
-  const Turn rg = Turn::from_t(t_g);
-  const Point2 d_g = s.in_disc(b.eps_pg);
-  for (const Point2& v : task.moving.vertices)
-    w.part.push_back(add(rg.apply(add(v, s.in_disc(b.eps_v))), d_g));
-  return w;
-}
-
-World nominal_world(const Task& task) {
-  World w;
-  for (const StaticObject& o : task.statics) w.statics.push_back(o.vertices);
-  w.part = task.moving.vertices;
-  return w;
-}
-
-// The real robot position that puts the contact on the real geometry at the
-// real orientation phi_r, k along the real edge.
-Point2 contact_position(const BasicContact& c, const World& w, const Turn& phi_r,
-                        const Rational& k) {
-  const Polygon& A = w.statics[static_cast<std::size_t>(c.object)];
-  if (c.type == ContactType::VertexOnEdge) {
-    const Point2& a1 = at(A, c.fixed);
-    const Point2& a2 = at(A, c.fixed + 1);
-    return sub(add(a1, scale(k, sub(a2, a1))), phi_r.apply(at(w.part, c.moving)));
-  }
-  const Point2& b1 = at(w.part, c.moving);
-  const Point2& b2 = at(w.part, c.moving + 1);
-  return sub(at(A, c.fixed), phi_r.apply(add(b1, scale(k, sub(b2, b1)))));
-}
-
-Task real_task(const Task& nominal, const World& w) {
-  Task t = nominal;
-  for (std::size_t o = 0; o < t.statics.size(); ++o) t.statics[o].vertices = w.statics[o];
-  t.moving.vertices = w.part;
-  return t;
-}
-
-// Does the contact really occur at (p, phi) in the real model? Exact.
-bool really_occurs(const ContactModel& real, const BasicContact& nominal_contact, int contact,
-                   const Point2& p, const Orientation& phi) {
-  // The real model enumerates the contacts as the nominal one does.
-  EXPECT_EQ(real.contacts()[static_cast<std::size_t>(contact)].name, nominal_contact.name);
-  const Classification c = classify<ExactPolicy>(real, p.x, p.y, phi);
-  return c.kind == ConfigClass::Contact &&
-         std::find(c.contacts.begin(), c.contacts.end(), contact) != c.contacts.end();
 }
 
 // ---------------------------------------------------------------------------
@@ -450,7 +213,7 @@ double extension_depth(const ContactEnvelope& env, const Turn& phi) {
 // For a miss report: arcsin(2 eps / l) (radians, double) of the edges at the
 // contact: the static edges at both ends of l_a (type 1) or at a (type 2),
 // the moving edges at b (type 1) or at both ends of l_b (type 2).
-std::string normal_bounds_line(const Task& task, const Bounds& b, const BasicContact& c) {
+std::string normal_bounds_line(const Task& task, const DeviationBounds& b, const BasicContact& c) {
   const std::size_t o = static_cast<std::size_t>(c.object);
   const Polygon& A = task.statics[o].vertices;
   const Polygon& B = task.moving.vertices;
@@ -527,14 +290,15 @@ Counts run_draws(const Task& task, const ContactModel& env_model, const Envelope
                  int member_check_every) {
   Counts n;
   Sampler s(seed);
-  const Bounds b = bounds_of(task);
+  const DeviationBounds b = deviation_bounds(task);
   const auto& contacts = env_model.contacts();
   const auto n_contacts = static_cast<long>(contacts.size());
   const auto start = std::chrono::steady_clock::now();
   // Blocks of kBlock draws share one contact and one world (the real model,
   // built when first needed, is the costly part of a classification).
   constexpr long kBlock = 16;
-  World w;
+  Deviation w;
+  Task real_task;
   std::optional<ContactModel> real_model;
   for (long d = 0; d < total; ++d) {
     if (seconds > 0 && d % 64 == 0 &&
@@ -545,11 +309,12 @@ Counts run_draws(const Task& task, const ContactModel& env_model, const Envelope
     const int contact = static_cast<int>(ci);
     if (d % kBlock == 0) {
       // Half the worlds turn the part in the gripper by the bound, either way.
-      w = draw_world(task, b, s, s.chance(2) ? 0 : (s.chance(2) ? 1 : -1));
       real_model.reset();
+      w = draw_deviation(task, b, s, s.chance(2) ? 0 : (s.chance(2) ? 1 : -1));
+      real_task = deviated_task(task, w);
     }
     auto real_contact = [&](const Point2& p, const Orientation& phi) {
-      if (!real_model) real_model.emplace(real_task(task, w));
+      if (!real_model) real_model.emplace(real_task);
       return really_occurs(*real_model, c, contact, p, phi);
     };
     const bool exact_observation = d % 3 == 2;  // CUr: the observation is exact
@@ -559,7 +324,7 @@ Counts run_draws(const Task& task, const ContactModel& env_model, const Envelope
     // Near an end, when the world turns the part at the bound the way that
     // carries the observation beyond it (-end_sign), the observation error
     // is at the bound too (+end_sign).
-    const int coherent = end_sign != 0 && w.turn == -end_sign ? end_sign : 0;
+    const int coherent = end_sign != 0 && w.grasp_turn == -end_sign ? end_sign : 0;
     if (!in_window(task, phi_r)) {
       ++n.outside_window;
       continue;
@@ -567,7 +332,7 @@ Counts run_draws(const Task& task, const ContactModel& env_model, const Envelope
     ++n.draws;
     const Turn r = Turn::of(phi_r);
     const Rational k = s.unit();
-    const Point2 p_r = contact_position(c, w, r, k);
+    const Point2 p_r = contact_position(c, real_task, r, k);
     Point2 p_o = p_r;
     Orientation phi_o = phi_r;
     Rational t_r(0);
@@ -619,10 +384,10 @@ Counts run_draws(const Task& task, const ContactModel& env_model, const Envelope
           << radians_of(sp.extended.from) << ", " << radians_of(sp.extended.to)
           << "]; lo terms: " << sp.lo.terms[1] << ", " << sp.lo.terms[2]
           << "; hi terms: " << sp.hi.terms[1] << ", " << sp.hi.terms[2] << "\n";
-      for (std::size_t o = 0; o < w.statics.size(); ++o)
-        m << "  real static " << task.statics[o].name << ": " << polygon_string(w.statics[o])
-          << "\n";
-      m << "  real part (gripper frame): " << polygon_string(w.part) << "\n"
+      for (std::size_t o = 0; o < real_task.statics.size(); ++o)
+        m << "  real static " << task.statics[o].name << ": "
+          << polygon_string(real_task.statics[o].vertices) << "\n";
+      m << "  real part (gripper frame): " << polygon_string(real_task.moving.vertices) << "\n"
         << normal_bounds_line(task, b, c);
       n.reports.push_back(m.str());
     }
@@ -669,8 +434,7 @@ ZeroCounts zero_tolerance_check(const Task& nominal, const Topology& topo, long 
     if (!in_window(zero, phi)) continue;
     const Turn r = Turn::of(phi);
     const Rational k = s.unit();
-    const World w = nominal_world(zero);
-    const Point2 p = contact_position(c, w, r, k);
+    const Point2 p = contact_position(c, zero, r, k);
     const Classification cl = classify<ExactPolicy>(model, p.x, p.y, phi);
     if (cl.kind != ConfigClass::Contact ||
         std::find(cl.contacts.begin(), cl.contacts.end(), ci) == cl.contacts.end())
@@ -736,7 +500,7 @@ class Containment : public ::testing::TestWithParam<Fixture> {};
 // CUr, then the zero-tolerance check on the same topology.
 TEST_P(Containment, RealContactsLieInTheirEnvelopes) {
   const Fixture& f = GetParam();
-  const Task nominal = tolerant(load_task(f.task.string()));
+  const Task nominal = with_tolerances(load_task(f.task.string()));
   const Prepared setup = prepare(nominal);
   ASSERT_EQ(setup.cu.contacts.size(), setup.model->contacts().size());
 
@@ -847,18 +611,19 @@ TEST(Containment, SpanEndAtAnAdjacentShortEdge) {
   const ContactModel model(t);
   const Topology topo = topology(model);
   const Envelopes cu = envelopes(model, topo, Variant::CU, default_envelope_slack(t));
-  const Bounds bounds = bounds_of(t);
+  const DeviationBounds bounds = deviation_bounds(t);
   ASSERT_EQ(bounds.eps_a[0], q("0.15"));
   ASSERT_EQ(bounds.eps_v, q("0.05"));
-  World w = nominal_world(t);
-  w.statics[0][1] = {q("199.85"), q("-50")};  // a1 - (eps_a, 0)
-  w.statics[0][2] = {q("200.15"), q("0")};    // a2 + (eps_a, 0)
-  Polygon b = t.moving.vertices;
-  b[3] = {q("-50.05"), q("25")};   // b3 - (eps_v, 0)
-  b[0] = {q("-49.95"), q("-25")};  // b0 + (eps_v, 0)
-  const Turn g = Turn::from_t(tan_half_below(bounds.eps_phi_g_deg));
-  for (std::size_t k = 0; k < b.size(); ++k) w.part[k] = g.apply(b[k]);
-  const ContactModel real(real_task(t, w));
+  Deviation w = testing_support::nominal_deviation(t);
+  w.static_offsets[0][1] = {-bounds.eps_a[0], q("0")};  // a1 = (199.85, -50)
+  w.static_offsets[0][2] = {bounds.eps_a[0], q("0")};   // a2 = (200.15, 0)
+  w.moving_offsets[3] = {-bounds.eps_v, q("0")};        // b3 = (-50.05, 25)
+  w.moving_offsets[0] = {bounds.eps_v, q("0")};         // b0 = (-49.95, -25)
+  w.grasp = Turn::from_t(tan_half_below(bounds.eps_phi_g_deg));
+  const Task real_task = deviated_task(t, w);
+  ASSERT_EQ(real_task.statics[0].vertices[1], (Point2{q("199.85"), q("-50")}));
+  ASSERT_EQ(real_task.statics[0].vertices[2], (Point2{q("200.15"), q("0")}));
+  const ContactModel real(real_task);
   const Orientation phi_r = Orientation::from_t(frac(-7457, 1417948));
   const Turn r = Turn::of(phi_r);
   const Orientation phi_o = orientation_of(r.turned(-tan_half_below(bounds.eps_phi_r_deg)));
@@ -867,7 +632,7 @@ TEST(Containment, SpanEndAtAnAdjacentShortEdge) {
     const std::optional<int> c = model.find(name);
     ASSERT_TRUE(c.has_value()) << name;
     const BasicContact& contact = model.contacts()[static_cast<std::size_t>(*c)];
-    const Point2 p = contact_position(contact, w, r, k);
+    const Point2 p = contact_position(contact, real_task, r, k);
     ASSERT_TRUE(really_occurs(real, contact, *c, p, phi_r)) << name;
     const ContactEnvelope& env = cu.contacts[static_cast<std::size_t>(*c)];
     EXPECT_TRUE(envelope_contains(model, env, p.x, p.y, phi_o))
