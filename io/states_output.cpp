@@ -40,8 +40,32 @@ nlohmann::json cone_json(const Cone& cone) {
           {"pointed", cone.pointed()}};
 }
 
+namespace {
+
+nlohmann::json piece_json(const StatePiece& piece) {
+  nlohmann::json p;
+  if (piece.cell >= 0) p["cell"] = piece.cell;
+  if (piece.event >= 0) p["event"] = piece.event;
+  p["orientations"] = {orientation_json(piece.range.from), orientation_json(piece.range.to)};
+  return p;
+}
+
+// The widest cone of the pieces (by dimension, then generators).
+const Cone* widest(const std::vector<ReactionPiece>& pieces) {
+  const Cone* w = nullptr;
+  for (const ReactionPiece& rp : pieces)
+    if (!w || rp.cone.dimension() > w->dimension() ||
+        (rp.cone.dimension() == w->dimension() &&
+         rp.cone.generators().size() > w->generators().size()))
+      w = &rp.cone;
+  return w;
+}
+
+}  // namespace
+
 nlohmann::json states_json(const ContactModel& model, const Topology& topo,
-                           const std::vector<std::vector<ReactionPiece>>& reactions) {
+                           const std::vector<std::vector<ReactionPiece>>& reactions,
+                           const StateModel& observable) {
   const Task& task = model.task();
   nlohmann::json states = nlohmann::json::array();
   for (const PrimaryState& s : topo.states.states) {
@@ -49,52 +73,66 @@ nlohmann::json states_json(const ContactModel& model, const Topology& topo,
     j["kind"] = "primary";
     nlohmann::json pieces = nlohmann::json::array();
     for (const ReactionPiece& rp : reactions[static_cast<std::size_t>(s.id)]) {
-      nlohmann::json p;
-      if (rp.piece.cell >= 0) p["cell"] = rp.piece.cell;
-      if (rp.piece.event >= 0) p["event"] = rp.piece.event;
-      p["orientations"] = {orientation_json(rp.piece.range.from),
-                           orientation_json(rp.piece.range.to)};
+      nlohmann::json p = piece_json(rp.piece);
       p["reaction_nominal"] = cone_json(rp.cone);
       pieces.push_back(std::move(p));
     }
     j["pieces"] = std::move(pieces);
+    const ObservableState& o = observable.states()[static_cast<std::size_t>(s.id)];
+    nlohmann::json realization = nlohmann::json::array();
+    for (std::size_t i = 0; i < o.reaction.size(); ++i) {
+      nlohmann::json p = piece_json(o.reaction[i].piece);
+      p["reaction"] = cone_json(o.reaction[i].cone);
+      nlohmann::json dg = nlohmann::json::array();
+      for (const ForceDomain::HalfSpace& h : o.force[i].halfspaces)
+        dg.push_back(
+            {{"normal", vectors_json({h.normal}).front()}, {"offset", to_string(h.offset)}});
+      p["force_domain"] = std::move(dg);
+      realization.push_back(std::move(p));
+    }
+    j["realization_pieces"] = std::move(realization);
     states.push_back(std::move(j));
   }
   return {{"frame", "gripper"},
           {"friction", to_string(task.friction)},
           {"rho", to_string(task.rho)},
+          {"force_box_inside_threshold", box_inside_threshold(task)},
           {"states", std::move(states)}};
 }
 
 std::string states_table(const ContactModel& model, const Topology& topo,
-                         const std::vector<std::vector<ReactionPiece>>& reactions) {
+                         const std::vector<std::vector<ReactionPiece>>& reactions,
+                         const StateModel& observable) {
   std::ostringstream out;
   const Task& task = model.task();
   out << "states of " << task.file << ": " << topo.states.states.size()
       << " primary; forces in the gripper frame, (f_x, f_y, tau / rho), mu = "
       << to_string(task.friction) << ", rho = " << to_string(task.rho) << " mm\n";
+  if (!box_inside_threshold(task))
+    out << "warning: the force box Ug(0) is not inside the threshold cylinder: a zero force can "
+           "read as significant (raise force_threshold above force)\n";
   char line[512];
-  std::snprintf(line, sizeof line, "  %4s  %-9s %5s %3s %6s  %-22s %4s  %s\n", "id", "kind",
-                "order", "dim", "pieces", "DGr_n (nominal)", "gens", "contacts");
+  std::snprintf(line, sizeof line, "  %4s  %-7s %5s %3s %6s  %-22s %-22s  %s\n", "id", "kind",
+                "order", "dim", "pieces", "DGr_n (nominal)", "DGr (deviations)", "contacts");
   out << line;
+  auto shape_of = [](const std::vector<ReactionPiece>& pieces) {
+    const Cone* w = widest(pieces);
+    return w ? shape(*w) + " (" + std::to_string(w->generators().size()) + ")" : std::string("-");
+  };
   for (const PrimaryState& s : topo.states.states) {
     const auto& pieces = reactions[static_cast<std::size_t>(s.id)];
-    // The widest cone over the pieces (by dimension, then generators).
-    const Cone* widest = nullptr;
-    for (const ReactionPiece& rp : pieces)
-      if (!widest || rp.cone.dimension() > widest->dimension() ||
-          (rp.cone.dimension() == widest->dimension() &&
-           rp.cone.generators().size() > widest->generators().size()))
-        widest = &rp.cone;
+    const auto& dgr = observable.states()[static_cast<std::size_t>(s.id)].reaction;
     std::string contacts;
     for (int id : s.contacts)
       contacts +=
           (contacts.empty() ? "" : " ") + model.contacts()[static_cast<std::size_t>(id)].name;
-    std::snprintf(line, sizeof line, "  %4d  %-9s %5d %3d %6zu  %-22s %4zu  %s\n", s.id, "primary",
-                  s.order, s.dim, pieces.size(), widest ? shape(*widest).c_str() : "-",
-                  widest ? widest->generators().size() : std::size_t{0}, contacts.c_str());
+    std::snprintf(line, sizeof line, "  %4d  %-7s %5d %3d %3zu/%-2zu  %-22s %-22s  %s\n", s.id,
+                  "primary", s.order, s.dim, pieces.size(), dgr.size(), shape_of(pieces).c_str(),
+                  shape_of(dgr).c_str(), contacts.c_str());
     out << line;
   }
+  out << "pieces: nominal / under deviation (cells and events of the sweep); a cone's shape with "
+         "its number of extreme rays\n";
   return out.str();
 }
 

@@ -10,6 +10,7 @@
 
 #include "cspace/topology.h"
 #include "states/cone.h"
+#include "states/observation.h"
 #include "states/reaction.h"
 
 namespace fineplan {
@@ -17,14 +18,20 @@ namespace fineplan {
 // {"generators": [[P, Q, R], ...], "normals": [...], "dimension": D, "pointed": B}
 nlohmann::json cone_json(const Cone& cone);
 
-// {"frame": "gripper", "friction", "rho", "states": [state_json(...) + {"kind",
-//  "pieces": [{"cell" | "event", "orientations": [O1, O2], "reaction_nominal": CONE}]}]}
+// {"frame": "gripper", "friction", "rho", "force_box_inside_threshold",
+//  "states": [state_json(...) + {"kind",
+//   "pieces": [{"cell" | "event", "orientations": [O1, O2], "reaction_nominal": CONE}],
+//   "realization_pieces": [{"cell" | "event", "orientations", "reaction": CONE,
+//                           "force_domain": [{"normal": [..], "offset": ".."}, ...]}]}]}
 nlohmann::json states_json(const ContactModel& model, const Topology& topo,
-                           const std::vector<std::vector<ReactionPiece>>& reactions);
+                           const std::vector<std::vector<ReactionPiece>>& reactions,
+                           const StateModel& observable);
 
-// One line a state: id, kind, order, dimension, pieces, the nominal reaction
-// cone's shape and generator count over its pieces, contacts.
+// One line a state: id, kind, order, dimension, pieces, the shapes of the
+// nominal and the uncertain reaction cones (the widest over the pieces),
+// contacts.
 std::string states_table(const ContactModel& model, const Topology& topo,
-                         const std::vector<std::vector<ReactionPiece>>& reactions);
+                         const std::vector<std::vector<ReactionPiece>>& reactions,
+                         const StateModel& observable);
 
 }  // namespace fineplan

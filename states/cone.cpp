@@ -7,6 +7,9 @@
 namespace fineplan {
 namespace {
 
+// Up to this many generators the enumeration runs on all of them at once.
+constexpr std::size_t kDirectLimit = 12;
+
 bool is_zero3(const Vec3& v) {
   return sgn(v[0]) == 0 && sgn(v[1]) == 0 && sgn(v[2]) == 0;
 }
@@ -170,6 +173,20 @@ Cone::Cone() : normals_(dual_vectors({})) {}
 
 Cone Cone::from_generators(const std::vector<Vec3>& generators) {
   const std::vector<Vec3> g = canonical(generators);
+  if (g.size() > kDirectLimit) {
+    // Incrementally: a generator inside the cone so far changes nothing; one
+    // outside makes the cone of the extreme rays so far and itself. Each step
+    // enumerates a few dozen vectors instead of all k (O(k r^3), r the number
+    // of extreme rays, against O(k^3)).
+    Cone cur = from_generators({g.begin(), g.begin() + static_cast<std::ptrdiff_t>(kDirectLimit)});
+    for (std::size_t i = kDirectLimit; i < g.size(); ++i) {
+      if (cur.contains(g[i])) continue;
+      std::vector<Vec3> next = cur.generators();
+      next.push_back(g[i]);
+      cur = from_generators(next);
+    }
+    return cur;
+  }
   Cone out;
   out.normals_ = dual_vectors(g);
   out.generators_ = dual_vectors(out.normals_);

@@ -5,6 +5,8 @@
 #include <optional>
 
 #include "uncertainty/envelope.h"
+#include "uncertainty/normals.h"
+#include "uncertainty/position.h"
 
 namespace fineplan {
 namespace {
@@ -37,6 +39,41 @@ const Point2& vertex(const Polygon& poly, int i) {
 Point2 plus_minus(const Point2& n, const Rational& k) {
   const Point2 j = perp(n);
   return {n.x + k * j.x, n.y + k * j.y};
+}
+
+// e turned by the rotation with tan(angle / 2) = tau.
+Point2 turned(const Point2& e, const Rational& tau) {
+  return Turn::from_t(tau).apply(e);
+}
+
+// The vertices of a polygon that contains arc(b; +-eps_phi_g) ⊕ disc(r), for
+// tau_g >= tan(eps_phi_g / 2): the arc's hull triangle (R(-tau_g) b,
+// R(tau_g) b and the meeting point of their tangents) or, for an arc of more
+// than about 106 degrees (tau_g >= 1/2), the square circumscribing the circle
+// of radius |b|; each point then taken at the corners of the square
+// [-r, r]^2.
+void zone_points(const Point2& b, const Rational& tau_g, const Rational& r,
+                 std::vector<Point2>& out) {
+  std::vector<Point2> arc;
+  const Rational n2 = b.x * b.x + b.y * b.y;
+  if (sgn(n2) == 0 || sgn(tau_g) == 0) {
+    arc = {b};
+  } else if (tau_g < Rational(1, 2)) {
+    const Point2 p1 = turned(b, -tau_g), p2 = turned(b, tau_g);
+    const Rational k = n2 / (n2 + p1.x * p2.x + p1.y * p2.y);
+    arc = {p1, p2, {(p1.x + p2.x) * k, (p1.y + p2.y) * k}};
+  } else {
+    const Rational big = abs(b.x) + abs(b.y);
+    arc = {{big, big}, {-big, big}, {-big, -big}, {big, -big}};
+  }
+  for (const Point2& a : arc) {
+    if (sgn(r) == 0) {
+      out.push_back(a);
+      continue;
+    }
+    for (const Rational& dx : {Rational(-r), r})
+      for (const Rational& dy : {Rational(-r), r}) out.push_back({a.x + dx, a.y + dy});
+  }
 }
 
 bool has_contact(const ContactModel& model, const std::vector<int>& contacts, ContactType type,
@@ -110,14 +147,12 @@ std::vector<StatePiece> state_pieces(const Topology& topo, int state) {
   return out;
 }
 
-std::vector<Vec3> turning_sector_generators(const Point2& b, const Point2& e_minus,
-                                            const Point2& e_plus, const TurnRange& range,
-                                            const Rational& rho) {
-  std::vector<Vec3> out;
+std::vector<Point2> turning_directions(const std::vector<Point2>& directions,
+                                       const TurnRange& range) {
+  std::vector<Point2> out;
   auto at = [&](const Turn& theta) {
     const Turn back = theta.inverse();
-    out.push_back(wrench(b, back.apply(e_minus), rho));
-    out.push_back(wrench(b, back.apply(e_plus), rho));
+    for (const Point2& d : directions) out.push_back(back.apply(d));
   };
   Turn cur = range.whole ? Turn{} : range.from;
   at(cur);
@@ -130,6 +165,15 @@ std::vector<Vec3> turning_sector_generators(const Point2& b, const Point2& e_min
     at(cur);
   }
   return out;  // the whole circle: 10 steps of 2 atan(1/3) pass 360 degrees
+}
+
+std::vector<Vec3> turning_sector_generators(const Point2& b, const Point2& e_minus,
+                                            const Point2& e_plus, const TurnRange& range,
+                                            const Rational& rho) {
+  std::vector<Vec3> out;
+  for (const Point2& d : turning_directions({e_minus, e_plus}, range))
+    out.push_back(wrench(b, d, rho));
+  return out;
 }
 
 Cone nominal_reaction(const ContactModel& model, const std::vector<int>& contacts,
@@ -178,6 +222,163 @@ std::vector<std::vector<ReactionPiece>> nominal_reactions(const ContactModel& mo
     std::vector<ReactionPiece> pieces;
     for (StatePiece& p : state_pieces(topo, s.id)) {
       Cone cone = nominal_reaction(model, s.contacts, p.range, task.friction, task.rho);
+      pieces.push_back({std::move(p), std::move(cone)});
+    }
+    out.push_back(std::move(pieces));
+  }
+  return out;
+}
+
+ReactionUncertainty reaction_uncertainty(const Task& task) {
+  const Rational slack(1, 1000000000);
+  const MovingUncertainty mu = moving_uncertainty(task, Variant::CUr, slack);
+  ReactionUncertainty out;
+  out.r_v = mu.eps_prpgv;
+  const Rational& phi_g = mu.eps_phi_g.radians.hi;
+  out.tau_g = tan_half_up(phi_g, slack).value_or(Rational(1000000));
+  for (const StaticObject& o : task.statics) {
+    std::vector<std::optional<Rational>> edges;
+    for (const NormalBound& nb : static_normal_bounds(o, slack).composed)
+      edges.push_back(nb.angle ? tan_half_up(nb.angle->hi, slack) : std::nullopt);
+    out.tau_static.push_back(std::move(edges));
+  }
+  for (const NormalBound& nb : moving_normal_bounds(task, slack))
+    out.tau_moving.push_back(nb.angle ? tan_half_up(nb.angle->hi + phi_g, slack) : std::nullopt);
+  return out;
+}
+
+Cone uncertain_reaction(const ContactModel& model, const ReactionUncertainty& u,
+                        const std::vector<int>& contacts, const TurnRange& range,
+                        const Rational& mu, const Rational& rho) {
+  const Task& task = model.task();
+  const Polygon& part = task.moving.vertices;
+  std::vector<Vec3> gens;
+  for (int id : contacts) {
+    const BasicContact& c = model.contacts()[static_cast<std::size_t>(id)];
+    const Polygon& obj = task.statics[static_cast<std::size_t>(c.object)].vertices;
+    std::vector<Point2> points, directions;
+    if (c.type == ContactType::VertexOnEdge) {
+      const auto& tau = u.tau_static[static_cast<std::size_t>(c.object)]
+                                    [static_cast<std::size_t>(c.fixed) % obj.size()];
+      if (!tau) return Cone::whole_space();
+      const Point2& a1 = vertex(obj, c.fixed);
+      const Point2& a2 = vertex(obj, c.fixed + 1);
+      const Point2 nu{a2.y - a1.y, a1.x - a2.x};
+      directions = turning_directions(
+          {turned(plus_minus(nu, -mu), -*tau), nu, turned(plus_minus(nu, mu), *tau)}, range);
+      zone_points(vertex(part, c.moving), u.tau_g, u.r_v, points);
+    } else {
+      const auto& tau = u.tau_moving[static_cast<std::size_t>(c.moving) % part.size()];
+      if (!tau) return Cone::whole_space();
+      const Point2& b1 = vertex(part, c.moving);
+      const Point2& b2 = vertex(part, c.moving + 1);
+      const Point2 n{b1.y - b2.y, b2.x - b1.x};  // -nu_b
+      directions = {turned(plus_minus(n, -mu), -*tau), n, turned(plus_minus(n, mu), *tau)};
+      if (auto k = pinned_end(model, contacts, c)) {
+        zone_points(vertex(part, *k), u.tau_g, u.r_v, points);
+      } else {
+        zone_points(b1, u.tau_g, u.r_v, points);
+        zone_points(b2, u.tau_g, u.r_v, points);
+      }
+    }
+    // For one direction d, W_z(d) = (d, (z x d) / rho) differs between the
+    // points only in its torque, which is linear in z: the points of least and
+    // greatest z x d are enough.
+    for (const Point2& d : directions) {
+      const Point2 *lo = &points.front(), *hi = &points.front();
+      Rational t_lo = cross(*lo, d), t_hi = t_lo;
+      for (const Point2& z : points) {
+        const Rational t = cross(z, d);
+        if (t < t_lo) {
+          t_lo = t;
+          lo = &z;
+        }
+        if (t > t_hi) {
+          t_hi = t;
+          hi = &z;
+        }
+      }
+      gens.push_back(wrench(*lo, d, rho));
+      if (hi != lo) gens.push_back(wrench(*hi, d, rho));
+    }
+  }
+  return Cone::from_generators(gens);
+}
+
+std::vector<StatePiece> realization_pieces(const Topology& topo, const Envelopes& cur, int state) {
+  const Sweep& sweep = topo.sweep;
+  const std::size_t n = sweep.cells.size();
+  const PrimaryState& s = topo.states.states[static_cast<std::size_t>(state)];
+  std::vector<char> possible(n, 1), in(n, 0);
+  for (int h : s.contacts) {
+    std::vector<char> has(n, 0);
+    for (const EnvelopeCell& ec : cur.contacts[static_cast<std::size_t>(h)].cells)
+      if (ec.topology_cell >= 0) has[static_cast<std::size_t>(ec.topology_cell)] = 1;
+    for (std::size_t i = 0; i < n; ++i) possible[i] = possible[i] && has[i];
+  }
+  const bool circle = n > 1 && sweep.cells.front().from_minus_infinity;
+  std::vector<std::size_t> todo;
+  std::vector<StatePiece> lone_events;
+  auto seed = [&](std::size_t i) {
+    if (!in[i]) {
+      in[i] = 1;
+      todo.push_back(i);
+    }
+  };
+  for (const StatePiece& p : state_pieces(topo, state)) {
+    if (p.cell >= 0) {
+      seed(static_cast<std::size_t>(p.cell));
+      continue;
+    }
+    const OrientationValue& at = sweep.events[static_cast<std::size_t>(p.event)].event.at;
+    bool any = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Cell& c = sweep.cells[i];
+      const bool next = compare(c.hi, at) == 0 ||
+                        (!c.from_minus_infinity && compare(c.lo, at) == 0) ||
+                        (c.from_minus_infinity && at.infinite);
+      if (next && possible[i]) {
+        seed(i);
+        any = true;
+      }
+    }
+    if (!any) lone_events.push_back(p);
+  }
+  while (!todo.empty()) {
+    const std::size_t i = todo.back();
+    todo.pop_back();
+    std::vector<std::size_t> next;
+    if (i > 0) next.push_back(i - 1);
+    if (i + 1 < n) next.push_back(i + 1);
+    if (circle && i == 0) next.push_back(n - 1);
+    if (circle && i == n - 1) next.push_back(0);
+    for (std::size_t j : next)
+      if (possible[j]) seed(j);
+  }
+  std::vector<StatePiece> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!in[i]) continue;
+    const Cell& c = sweep.cells[i];
+    StatePiece p;
+    p.cell = static_cast<int>(i);
+    p.range = {outer_turn(c.lo, true, c.from_minus_infinity), outer_turn(c.hi, false), false};
+    out.push_back(std::move(p));
+  }
+  out.insert(out.end(), lone_events.begin(), lone_events.end());
+  return out;
+}
+
+std::vector<std::vector<ReactionPiece>> uncertain_reactions(const ContactModel& model,
+                                                            const Topology& topo,
+                                                            const Envelopes& cur) {
+  const Task& task = model.task();
+  const ReactionUncertainty u = reaction_uncertainty(task);
+  std::vector<std::vector<ReactionPiece>> out;
+  out.reserve(topo.states.states.size());
+  for (const PrimaryState& s : topo.states.states) {
+    std::vector<ReactionPiece> pieces;
+    for (StatePiece& p : realization_pieces(topo, cur, s.id)) {
+      Cone cone = uncertain_reaction(model, u, s.contacts, p.range, task.friction, task.rho);
       pieces.push_back({std::move(p), std::move(cone)});
     }
     out.push_back(std::move(pieces));

@@ -293,6 +293,47 @@ TEST(Cli, StatesListsEveryPrimaryStateWithItsNominalReactionCones) {
   fs::remove_all(d);
 }
 
+TEST(Cli, EstimateAtTheGoalAndInABatch) {
+  // At the goal (50, 25, 0) the floor pushes up and the wall right: the
+  // flush C-vertex state is a candidate. A pull (0, -5 N) is no reaction of
+  // any state there; no force leaves free space possible.
+  Outcome goal = run_json("fineplan", "locate default 50 25 0");
+  const auto goal_state = nlohmann::json::parse(goal.out)["state"];
+  Outcome push = run_json("fineplan", "estimate default 50 25 0 3 5 0");
+  ASSERT_EQ(push.status, 0) << push.out;
+  auto j = nlohmann::json::parse(push.out);
+  EXPECT_TRUE(j["significant"].get<bool>());
+  EXPECT_FALSE(j["free_possible"].get<bool>());
+  bool found = false;
+  for (const auto& c : j["candidates"]) {
+    EXPECT_EQ(c["kind"], "primary");
+    found |= c["state"] == goal_state["id"] && c["contacts"] == goal_state["contacts"];
+  }
+  EXPECT_TRUE(found) << push.out;
+  auto pull = nlohmann::json::parse(run_json("fineplan", "estimate default 50 25 0 0 -5 0").out);
+  EXPECT_TRUE(pull["candidates"].empty()) << pull;
+  auto none = nlohmann::json::parse(run_json("fineplan", "estimate default 50 25 0 0 0 0").out);
+  EXPECT_FALSE(none["significant"].get<bool>());
+  EXPECT_TRUE(none["free_possible"].get<bool>());
+  // --batch: the same lines as separate runs, the model built once.
+  fs::path d = temp_dir();
+  write(d / "q.txt", "50 25 0 3 5 0\n# a comment\n50 25 0 0 -5 0\n50 25 0 0 0 0\n");
+  Outcome batch = run_json("fineplan", "estimate default --batch " + (d / "q.txt").string());
+  ASSERT_EQ(batch.status, 0) << batch.out;
+  std::istringstream lines(batch.out);
+  std::string a, b, c;
+  std::getline(lines, a);
+  std::getline(lines, b);
+  std::getline(lines, c);
+  EXPECT_EQ(nlohmann::json::parse(a), j);
+  EXPECT_EQ(nlohmann::json::parse(b), pull);
+  EXPECT_EQ(nlohmann::json::parse(c), none);
+  Outcome bad = run("fineplan", "estimate default 50 25 0 0 5 1x");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("TAU"), std::string::npos) << bad.out;
+  fs::remove_all(d);
+}
+
 TEST(Cli, LocateTheGoal) {
   Outcome r = run_json("fineplan", "locate default 50 25 0");
   ASSERT_EQ(r.status, 0) << r.out;

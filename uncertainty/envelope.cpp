@@ -21,20 +21,6 @@ Rational dist2(const Point2& a, const Point2& b) {
   return dx * dx + dy * dy;
 }
 
-// tan(x / 2) rounded up, for 0 <= x.hi < pi: sin(x) / (1 + cos(x)) with sin
-// rounded up and cos down. nullopt when x may reach pi (no half-turn bound).
-std::optional<Rational> tan_half_up(const Rational& x, const Rational& slack) {
-  if (sign(x) <= 0) return Rational(0);
-  if (x >= pi_bounds(slack).lo) return std::nullopt;
-  Rational s = sin_bounds(x, slack).hi, c = cos_bounds(x, slack).lo;
-  if (c <= -1) return std::nullopt;
-  // Any larger value is an upper bound too: the simplest rational within
-  // slack / 4 above (tan(x/2) grows at least x/2, so the angle grows by at
-  // most slack / 2) keeps the numbers of every rotation small.
-  Rational up = s / (1 + c);
-  return simplest_rational(up, up + slack / 4);
-}
-
 // Is orientation value v inside the span of state s (closed, circular)?
 bool span_meets(const PrimaryState& s, const OrientationValue& v) {
   if (s.whole_circle) return true;
@@ -271,6 +257,20 @@ Rational extent_upper(const Turn& from, const Turn& to, const Rational& slack) {
 }
 
 }  // namespace
+
+// tan(x / 2) rounded up, for 0 <= x.hi < pi: sin(x) / (1 + cos(x)) with sin
+// rounded up and cos down. nullopt when x may reach pi (no half-turn bound).
+std::optional<Rational> tan_half_up(const Rational& x, const Rational& slack) {
+  if (sign(x) <= 0) return Rational(0);
+  if (x >= pi_bounds(slack).lo) return std::nullopt;
+  Rational s = sin_bounds(x, slack).hi, c = cos_bounds(x, slack).lo;
+  if (c <= -1) return std::nullopt;
+  // Any larger value is an upper bound too: the simplest rational within
+  // slack / 4 above (tan(x/2) grows at least x/2, so the angle grows by at
+  // most slack / 2) keeps the numbers of every rotation small.
+  Rational up = s / (1 + c);
+  return simplest_rational(up, up + slack / 4);
+}
 
 Turn outer_turn(const OrientationValue& v, bool lower, bool minus_infinity) {
   if (minus_infinity || v.infinite) return Turn{Rational(1), Rational(0)};

@@ -22,6 +22,7 @@
 // same sum with the arc widened to the interval, exactly.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,10 @@ Envelopes envelopes(const ContactModel& model, const Topology& topo, Variant var
 // below it when `lower` (above otherwise), exactly it when it is rational;
 // 180 deg when it is t = inf or `minus_infinity` (phi = -180 deg).
 Turn outer_turn(const OrientationValue& v, bool lower, bool minus_infinity = false);
+
+// A rational tau >= tan(x / 2) for an angle x in radians, 0 <= x < pi (sin
+// rounded up, cos down, within `slack`); nullopt when x may reach pi.
+std::optional<Rational> tan_half_up(const Rational& x, const Rational& slack);
 
 // The rotations of the arc at observed orientation phi: [phi - tau, phi + tau].
 TurnRange arc_at(const ContactEnvelope& env, const Turn& phi);

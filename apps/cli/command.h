@@ -42,5 +42,6 @@ std::unique_ptr<Command> make_member();
 std::unique_ptr<Command> make_partition();
 std::unique_ptr<Command> make_motion();
 std::unique_ptr<Command> make_states();
+std::unique_ptr<Command> make_estimate();
 
 }  // namespace fineplan::cli

@@ -36,4 +36,13 @@ const EnvelopeRun& Engine::envelopes() {
   return *run_;
 }
 
+const StateModel& Engine::states() {
+  if (!states_) {
+    const Topology& topo = topology();
+    set_activity("computing the states' observation domains of " + model_.task().file);
+    states_.emplace(model_, topo);
+  }
+  return *states_;
+}
+
 }  // namespace fineplan::cli

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cspace/topology.h"
+#include "states/observation.h"
 #include "uncertainty/envelope.h"
 
 namespace fineplan::cli {
@@ -25,11 +26,14 @@ class Engine {
   const ContactModel& model() const { return model_; }
   const Topology& topology();  // without a progress bar
   const EnvelopeRun& envelopes();
+  // The states' observation domains (chapter 5) on topology().
+  const StateModel& states();
 
  private:
   const ContactModel& model_;
   std::optional<Topology> topo_;
   std::optional<EnvelopeRun> run_;
+  std::optional<StateModel> states_;
 };
 
 }  // namespace fineplan::cli

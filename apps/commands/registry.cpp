@@ -15,6 +15,7 @@ std::vector<std::unique_ptr<Command>> all_commands() {
   out.push_back(make_partition());
   out.push_back(make_motion());
   out.push_back(make_states());
+  out.push_back(make_estimate());
   return out;
 }
 

@@ -1,7 +1,8 @@
 // fineplan states TASK [--json F]: the states of the task (thesis chapter 5):
 // every primary state with its contact set, order, kind and orientation
-// pieces, and per piece its nominal reaction directions DGr_n (5.3.2) as an
-// exact cone in the gripper frame.
+// pieces, per piece its nominal reaction directions DGr_n (5.3.2) as an exact
+// cone in the gripper frame, and per piece of its realization under deviation
+// the reaction cone DGr (5.4.2) and the force domain DGr ⊕ Ug(0) of DG (5.5.2).
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -13,6 +14,7 @@
 #include "apps/cli/output.h"
 #include "cspace/topology.h"
 #include "io/states_output.h"
+#include "states/observation.h"
 #include "states/reaction.h"
 
 namespace fineplan::cli {
@@ -56,15 +58,17 @@ int States::run() {
   }
   set_activity("computing the nominal reaction cones of " + task_.path);
   const auto reactions = nominal_reactions(model, topo);
+  set_activity("computing the envelopes and the reaction cones under deviation of " + task_.path);
+  const StateModel observable(model, topo);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   set_activity("writing the outputs of " + task_.path);
-  const std::string json = states_json(model, topo, reactions).dump(1) + "\n";
+  const std::string json = states_json(model, topo, reactions, observable).dump(1) + "\n";
   if (!json_.empty()) out.put(json_, json);
   out.commit();
   std::ostream& human = json_.empty() ? std::cerr : std::cout;
   if (json_.empty()) print_result(json);
-  human << states_table(model, topo, reactions);
+  human << states_table(model, topo, reactions, observable);
   char line[96];
   std::snprintf(line, sizeof line, "time: %.2f s\n", seconds);
   human << line;

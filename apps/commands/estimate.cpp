@@ -1,0 +1,86 @@
+// fineplan estimate TASK X Y PHI FX FY TAU | --batch FILE: every state in
+// which the observation can occur (thesis 5.5, 6.3.1; STATES.md P7): the
+// observed gripper configuration (X, Y, PHI) and the sensed force (FX, FY in N,
+// TAU in N mm, gripper frame).
+#include <CLI/CLI.hpp>
+
+#include "apps/cli/args.h"
+#include "apps/cli/command.h"
+#include "apps/cli/engine.h"
+#include "apps/cli/output.h"
+#include "apps/cli/query.h"
+#include "io/json_output.h"
+
+namespace fineplan::cli {
+namespace {
+
+struct Observation {
+  Configuration3 c;
+  Rational fx, fy, tau;
+};
+
+class Estimate final : public Command {
+ public:
+  const char* name() const override { return "estimate"; }
+  const char* help() const override {
+    return "the states in which an observed configuration and sensed force can occur";
+  }
+  bool exact_only() const override { return true; }
+  void declare(CLI::App& sub) override {
+    task_.declare(sub);
+    config_.declare(sub, "X", "Y", "PHI", "observed x (mm), exact: 12.5, -7/3", "observed y (mm)",
+                    "observed orientation: degrees, or t=P/Q, t=inf");
+    sub.add_option("FX", fx_, "sensed force x (N, gripper frame)");
+    sub.add_option("FY", fy_, "sensed force y (N, gripper frame)");
+    sub.add_option("TAU", tau_,
+                   "sensed torque about the reference point (N mm, counter-clockwise)");
+    batch_.declare(sub);
+    timeout_.declare(sub);
+  }
+  int run() override {
+    timeout_.arm();
+    std::vector<std::string> words = config_.words();
+    words.insert(words.end(), {fx_, fy_, tau_});
+    return run_query(
+        task_, batch_, {"X", "Y", "PHI", "FX", "FY", "TAU"}, words,
+        [](const std::vector<std::string>& w) {
+          return Observation{configuration_arg(w[0], w[1], w[2]), number_arg(w[3], "FX"),
+                             number_arg(w[4], "FY"), number_arg(w[5], "TAU")};
+        },
+        [](Engine& engine, const Observation& o) { return answer(engine, o); });
+  }
+
+ private:
+  static nlohmann::json answer(Engine& engine, const Observation& o) {
+    const ContactModel& model = engine.model();
+    check_in_window(model, o.c.phi, "PHI");
+    const StateModel& states = engine.states();
+    const Vec3 g{o.fx, o.fy, o.tau / model.task().rho};
+    const StateModel::Estimate e = states.estimate(o.c.x, o.c.y, o.c.phi, g);
+    nlohmann::json candidates = nlohmann::json::array();
+    for (int id : e.candidates)
+      candidates.push_back(
+          {{"state", id},
+           {"contacts",
+            contacts_json(model, states.states()[static_cast<std::size_t>(id)].contacts)},
+           {"kind", "primary"}});
+    return {{"significant", e.significant},
+            {"candidates", std::move(candidates)},
+            {"free_possible", e.free_possible},
+            {"orientation", orientation_json(o.c.phi)}};
+  }
+
+  TaskArg task_;
+  ConfigArg config_;
+  std::string fx_, fy_, tau_;
+  BatchArg batch_;
+  TimeoutArg timeout_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> make_estimate() {
+  return std::make_unique<Estimate>();
+}
+
+}  // namespace fineplan::cli

@@ -1,0 +1,126 @@
+#include "states/observation.h"
+
+#include <algorithm>
+#include <cstddef>
+
+#include "uncertainty/partition.h"
+#include "uncertainty/position.h"
+
+namespace fineplan {
+namespace {
+
+bool turn_in(const TurnRange& range, const Turn& t) {
+  if (range.whole) return true;
+  return direction_in_arc(range.from.direction(), range.to.direction(), t.direction());
+}
+
+bool ranges_overlap(const TurnRange& a, const TurnRange& b) {
+  if (a.whole || b.whole) return true;
+  return turn_in(a, b.from) || turn_in(b, a.from);
+}
+
+}  // namespace
+
+bool ForceDomain::contains(const Vec3& g) const {
+  return std::all_of(halfspaces.begin(), halfspaces.end(),
+                     [&](const HalfSpace& h) { return dot3(h.normal, g) <= h.offset; });
+}
+
+ForceDomain force_domain(const Cone& reaction, const ForceUncertainty& u) {
+  ForceDomain out;
+  if (reaction.is_whole_space()) return out;
+  const Vec3 eps{u.eps_fx, u.eps_fy, u.eps_ftau};
+  const Vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  std::vector<Vec3> candidates;
+  for (const Vec3& a : reaction.normals()) candidates.push_back(negate3(a));
+  for (const Vec3& e : axes) {
+    candidates.push_back(e);
+    candidates.push_back(negate3(e));
+    for (const Vec3& g : reaction.generators()) {
+      const Vec3 c = cross3(g, e);
+      candidates.push_back(c);
+      candidates.push_back(negate3(c));
+    }
+  }
+  std::vector<Vec3> kept;
+  for (const Vec3& c : candidates) {
+    if (sgn(c[0]) == 0 && sgn(c[1]) == 0 && sgn(c[2]) == 0) continue;
+    const Vec3 a = primitive(c);
+    if (std::find(kept.begin(), kept.end(), a) != kept.end()) continue;
+    const bool polar = std::all_of(reaction.generators().begin(), reaction.generators().end(),
+                                   [&](const Vec3& g) { return sgn(dot3(a, g)) <= 0; });
+    if (!polar) continue;
+    kept.push_back(a);
+    Rational offset = 0;
+    for (std::size_t i = 0; i < 3; ++i) offset += abs(a[i]) * eps[i];
+    out.halfspaces.push_back({a, offset});
+  }
+  return out;
+}
+
+bool significant(const Task& task, const Vec3& g) {
+  const Rational& hf = task.uncertainty.force_threshold[0];
+  const Rational& htau = task.uncertainty.force_threshold[1];
+  return g[0] * g[0] + g[1] * g[1] > hf * hf || abs(g[2]) * task.rho > htau;
+}
+
+bool box_inside_threshold(const Task& task) {
+  const auto& e = task.uncertainty.force;
+  const auto& h = task.uncertainty.force_threshold;
+  return e[0] * e[0] + e[1] * e[1] <= h[0] * h[0] && e[2] <= h[1];
+}
+
+StateModel::StateModel(const ContactModel& model, const Topology& topo)
+    : model_(model),
+      topo_(topo),
+      cu_(envelopes(model, topo, Variant::CU, default_envelope_slack(model.task()))),
+      cur_(envelopes(model, topo, Variant::CUr, default_envelope_slack(model.task()))),
+      force_(::fineplan::force_uncertainty(model.task())) {
+  const Rational slack(1, 1000000000);
+  const MovingUncertainty mu = moving_uncertainty(model.task(), Variant::CU, slack);
+  tau_r_ = tan_half_up(mu.eps_phi_r.radians.hi, slack).value_or(Rational(1000000));
+  const auto reactions = uncertain_reactions(model, topo, cur_);
+  for (const PrimaryState& s : topo.states.states) {
+    ObservableState o;
+    o.state = s.id;
+    o.contacts = s.contacts;
+    o.reaction = reactions[static_cast<std::size_t>(s.id)];
+    for (const ReactionPiece& rp : o.reaction) o.force.push_back(force_domain(rp.cone, force_));
+    states_.push_back(std::move(o));
+  }
+}
+
+bool StateModel::config_observable(int state, const Rational& x, const Rational& y,
+                                   const Orientation& phi) const {
+  const ObservableState& s = states_[static_cast<std::size_t>(state)];
+  return std::all_of(s.contacts.begin(), s.contacts.end(), [&](int h) {
+    return envelope_contains(model_, cu_.contacts[static_cast<std::size_t>(h)], x, y, phi);
+  });
+}
+
+bool StateModel::force_observable(int state, const Orientation& phi, const Vec3& g) const {
+  const ObservableState& s = states_[static_cast<std::size_t>(state)];
+  const Turn at = Turn::of(phi);
+  const TurnRange window{at.turned(-tau_r_), at.turned(tau_r_), false};
+  for (std::size_t i = 0; i < s.reaction.size(); ++i)
+    if (ranges_overlap(window, s.reaction[i].piece.range) && s.force[i].contains(g)) return true;
+  return false;
+}
+
+StateModel::Estimate StateModel::estimate(const Rational& x, const Rational& y,
+                                          const Orientation& phi, const Vec3& g) const {
+  Estimate out;
+  out.significant = significant(model_.task(), g);
+  for (const ObservableState& s : states_) {
+    if (!config_observable(s.state, x, y, phi)) continue;
+    if (out.significant && !force_observable(s.state, phi, g)) continue;
+    out.candidates.push_back(s.state);
+  }
+  const Vec3 eps{force_.eps_fx, force_.eps_fy, force_.eps_ftau};
+  bool zero_possible = true;
+  for (std::size_t i = 0; i < 3; ++i) zero_possible = zero_possible && abs(g[i]) <= eps[i];
+  out.free_possible = zero_possible && partition(model_, cu_, x, y, phi).part != Part::CiI;
+  return out;
+}
+
+}  // namespace fineplan
