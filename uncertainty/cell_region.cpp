@@ -2,6 +2,7 @@
 
 // CGAL's circle-segment Boolean operations are included here only (compile
 // time, DESIGN §10).
+#include <CGAL/Arr_overlay_2.h>
 #include <CGAL/Boolean_set_operations_2/Gps_polygon_validation.h>
 #include <CGAL/Cartesian.h>
 #include <CGAL/General_polygon_set_2.h>
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "kernel/certified.h"
@@ -329,6 +331,11 @@ struct CellRegion::Impl {
 
 CellRegion::CellRegion() : impl_(std::make_unique<Impl>()) {}
 CellRegion::~CellRegion() = default;
+CellRegion::CellRegion(const CellRegion& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+CellRegion& CellRegion::operator=(const CellRegion& other) {
+  if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);
+  return *this;
+}
 CellRegion::CellRegion(CellRegion&&) noexcept = default;
 CellRegion& CellRegion::operator=(CellRegion&&) noexcept = default;
 
@@ -351,6 +358,16 @@ void for_each_cycle(const GSet& set, F&& f) {
     if (!p.is_unbounded()) f(p.outer_boundary(), false);
     for (auto h = p.holes_begin(); h != p.holes_end(); ++h) f(*h, true);
   }
+}
+
+// The result's polygons, holes, arcs and segments into st.
+void count_boundary(const GSet& set, RegionStats& st) {
+  st.polygons = st.holes = st.arcs = st.segments = 0;
+  for_each_cycle(set, [&](const GPolygon& pg, bool hole) {
+    ++(hole ? st.holes : st.polygons);
+    for (auto it = pg.curves_begin(); it != pg.curves_end(); ++it)
+      ++(it->is_circular() ? st.arcs : st.segments);
+  });
 }
 }  // namespace
 
@@ -377,6 +394,262 @@ std::vector<std::vector<RegionCurve>> CellRegion::boundary() const {
     out.push_back(std::move(curves));
   });
   return out;
+}
+
+// --- Boolean operations and queries ---------------------------------------
+
+namespace {
+
+// The arrangement of the set as CGAL's Boolean operations hold it (the base
+// class's, without General_polygon_set_2's downcast).
+using Aos = GSet::Base::Arrangement_on_surface_2;
+const Aos& arrangement_of(const GSet& set) {
+  return static_cast<const GSet::Base&>(set).arrangement();
+}
+
+CellRegion::Impl combined(const CellRegion::Impl& a, const CellRegion::Impl& b) {
+  CellRegion::Impl out;
+  out.stats.primitives = a.stats.primitives + b.stats.primitives;
+  out.stats.tangent_pieces = a.stats.tangent_pieces + b.stats.tangent_pieces;
+  out.stats.slack = std::max(a.stats.slack, b.stats.slack);
+  return out;
+}
+
+// Rational bounds of a one-root number a0 + a1 sqrt(root).
+RationalBounds bounds_of(const CoordNT& v) {
+  if (!v.is_extended() || sign(v.a1()) == 0) return {v.a0(), v.a0()};
+  const RationalBounds s = sqrt_bounds(v.root());
+  Rational lo = v.a0() + v.a1() * s.lo, hi = v.a0() + v.a1() * s.hi;
+  if (hi < lo) std::swap(lo, hi);
+  return {lo, hi};
+}
+
+bool less(const CoordNT& a, const CoordNT& b) {
+  return CGAL::compare(a, b) == CGAL::SMALLER;
+}
+
+// A rational of small denominator in the middle third of a rational gap
+// strictly between lo < hi, checked exactly; nullopt when their bounds
+// overlap (lo and hi closer than the bounds' width, 1e-30).
+std::optional<Rational> strictly_between(const CoordNT& lo, const CoordNT& hi) {
+  const Rational a = bounds_of(lo).hi, b = bounds_of(hi).lo;
+  if (!(a < b)) return std::nullopt;
+  const Rational third = (b - a) / 3;
+  Rational m = simplest_rational(a + third, b - third);
+  if (!less(lo, CoordNT(m)) || !less(CoordNT(m), hi)) return std::nullopt;
+  return m;
+}
+
+// Is the x-monotone arc on the upper half of its circle?
+bool is_upper(const XCurve& c) {
+  return (c.orientation() == CGAL::COUNTERCLOCKWISE) != c.is_directed_right();
+}
+
+// The curve's y at x0, strictly inside its x-range (not vertical).
+CoordNT y_at(const XCurve& c, const Rational& x0) {
+  if (c.is_linear()) {
+    const Line l = c.supporting_line();
+    return CoordNT(Rational(-(l.a() * x0 + l.c()) / l.b()));
+  }
+  const Circle circ = c.supporting_circle();
+  const Rational dx = x0 - circ.center().x();
+  const Rational d = circ.squared_radius() - dx * dx;
+  return CoordNT(circ.center().y(), Rational(is_upper(c) ? 1 : -1), d);
+}
+
+// Does the closed set of an arrangement of a regularized set hold the
+// feature (every feature does once redundant edges are gone; checked)?
+bool holds(Aos::Halfedge_const_handle h) {
+  return h->face()->contained() || h->twin()->face()->contained();
+}
+bool holds(Aos::Vertex_const_handle v) {
+  if (v->is_isolated()) return v->face()->contained();
+  auto c = v->incident_halfedges(), first = c;
+  do
+    if (c->face()->contained()) return true;
+  while (++c != first);
+  return false;
+}
+
+// The overlay of two sets' arrangements, recording whether their closed sets
+// meet: two contained faces overlap, or a feature of one's closed set lies on
+// a feature of the other's. (CGAL's own test, oriented_side of two sets with
+// Gps_do_intersect_functor, misses two boundary curves that meet at a point
+// inside both, such as tangent circles: it reports them disjoint.)
+struct MeetOverlay {
+  using FaceC = Aos::Face_const_handle;
+  using VertexC = Aos::Vertex_const_handle;
+  using HalfedgeC = Aos::Halfedge_const_handle;
+  bool closed = false;
+
+  void create_face(FaceC f1, FaceC f2, Aos::Face_handle) {
+    closed = closed || (f1->contained() && f2->contained());
+  }
+  void create_vertex(VertexC v1, VertexC v2, Aos::Vertex_handle) {
+    closed = closed || (holds(v1) && holds(v2));
+  }
+  void create_vertex(VertexC v1, HalfedgeC h2, Aos::Vertex_handle) {
+    closed = closed || (holds(v1) && holds(h2));
+  }
+  void create_vertex(HalfedgeC h1, VertexC v2, Aos::Vertex_handle) {
+    closed = closed || (holds(h1) && holds(v2));
+  }
+  void create_vertex(HalfedgeC h1, HalfedgeC h2, Aos::Vertex_handle) {
+    closed = closed || (holds(h1) && holds(h2));
+  }
+  void create_vertex(FaceC f1, VertexC v2, Aos::Vertex_handle) {
+    closed = closed || (f1->contained() && holds(v2));
+  }
+  void create_vertex(VertexC v1, FaceC f2, Aos::Vertex_handle) {
+    closed = closed || (holds(v1) && f2->contained());
+  }
+  void create_edge(HalfedgeC h1, HalfedgeC h2, Aos::Halfedge_handle) {
+    closed = closed || (holds(h1) && holds(h2));
+  }
+  void create_edge(HalfedgeC h1, FaceC f2, Aos::Halfedge_handle) {
+    closed = closed || (holds(h1) && f2->contained());
+  }
+  void create_edge(FaceC f1, HalfedgeC h2, Aos::Halfedge_handle) {
+    closed = closed || (f1->contained() && holds(h2));
+  }
+};
+
+}  // namespace
+
+bool CellRegion::on_boundary(const Point2& p) const {
+  return impl_->set.oriented_side(op(p)) == CGAL::ON_ORIENTED_BOUNDARY;
+}
+
+bool CellRegion::is_empty() const {
+  const Aos& arr = arrangement_of(impl_->set);
+  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f)
+    if (f->contained()) return false;
+  return true;
+}
+
+bool CellRegion::intersects(const CellRegion& other) const {
+  return impl_->set.do_intersect(other.impl_->set);
+}
+
+bool CellRegion::touches_or_intersects(const CellRegion& other) const {
+  if (is_empty() || other.is_empty()) return false;
+  Aos res;
+  MeetOverlay meet;
+  CGAL::overlay(arrangement_of(impl_->set), arrangement_of(other.impl_->set), res, meet);
+  return meet.closed;
+}
+
+CellRegion intersection(const CellRegion& a, const CellRegion& b) {
+  CellRegion out;
+  *out.impl_ = combined(*a.impl_, *b.impl_);
+  out.impl_->set.intersection(a.impl_->set, b.impl_->set);
+  count_boundary(out.impl_->set, out.impl_->stats);
+  return out;
+}
+
+CellRegion region_union(const CellRegion& a, const CellRegion& b) {
+  CellRegion out;
+  *out.impl_ = combined(*a.impl_, *b.impl_);
+  out.impl_->set.join(a.impl_->set, b.impl_->set);
+  count_boundary(out.impl_->set, out.impl_->stats);
+  return out;
+}
+
+std::vector<CellRegion> CellRegion::components() const {
+  std::vector<GPwh> parts;
+  impl_->set.polygons_with_holes(std::back_inserter(parts));
+  std::vector<CellRegion> out;
+  for (const GPwh& p : parts) {
+    CellRegion c;
+    c.impl_->stats = impl_->stats;
+    c.impl_->set.insert(p);
+    count_boundary(c.impl_->set, c.impl_->stats);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::optional<RegionBox> CellRegion::bbox() const {
+  if (is_empty()) return std::nullopt;
+  const Aos& arr = arrangement_of(impl_->set);
+  std::optional<RegionBox> box;
+  auto take = [&](const RationalBounds& x, const RationalBounds& y) {
+    if (!box) {
+      box = RegionBox{x.lo, y.lo, x.hi, y.hi};
+      return;
+    }
+    box->xmin = std::min(box->xmin, x.lo);
+    box->xmax = std::max(box->xmax, x.hi);
+    box->ymin = std::min(box->ymin, y.lo);
+    box->ymax = std::max(box->ymax, y.hi);
+  };
+  // The x-extremes are vertices (the curves are x-monotone); a y-extreme is
+  // a vertex or the top or bottom point of an arc's circle inside its x-range.
+  for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v)
+    take(bounds_of(v->point().x()), bounds_of(v->point().y()));
+  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
+    const XCurve& c = e->curve();
+    if (!c.is_circular()) continue;
+    const Circle circ = c.supporting_circle();
+    const CoordNT cx(circ.center().x());
+    if (less(cx, c.left().x()) || less(c.right().x(), cx)) continue;
+    const RationalBounds r = sqrt_bounds(circ.squared_radius());
+    const Rational y = circ.center().y();
+    const RationalBounds x{circ.center().x(), circ.center().x()};
+    take(x, is_upper(c) ? RationalBounds{y + r.lo, y + r.hi} : RationalBounds{y - r.hi, y - r.lo});
+  }
+  const Rational room(1, 1000000000);
+  box->xmin = simplest_rational(box->xmin - room, box->xmin);
+  box->ymin = simplest_rational(box->ymin - room, box->ymin);
+  box->xmax = simplest_rational(box->xmax, box->xmax + room);
+  box->ymax = simplest_rational(box->ymax, box->ymax + room);
+  return box;
+}
+
+std::optional<Point2> CellRegion::interior_point() const {
+  if (is_empty()) return std::nullopt;
+  const Aos& arr = arrangement_of(impl_->set);
+  std::vector<CoordNT> xs;
+  for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v) xs.push_back(v->point().x());
+  std::sort(xs.begin(), xs.end(), less);
+  xs.erase(std::unique(xs.begin(), xs.end(),
+                       [](const CoordNT& a, const CoordNT& b) {
+                         return CGAL::compare(a, b) == CGAL::EQUAL;
+                       }),
+           xs.end());
+  // The slabs between consecutive vertices' x, widest first: no vertex is
+  // inside one, so every curve that meets it spans it and they do not cross
+  // there.
+  std::vector<std::size_t> slabs;
+  for (std::size_t k = 0; k + 1 < xs.size(); ++k) slabs.push_back(k);
+  auto width = [&](std::size_t k) { return CGAL::to_double(xs[k + 1]) - CGAL::to_double(xs[k]); };
+  std::stable_sort(slabs.begin(), slabs.end(),
+                   [&](std::size_t a, std::size_t b) { return width(a) > width(b); });
+  for (std::size_t k : slabs) {
+    const std::optional<Rational> x0 = strictly_between(xs[k], xs[k + 1]);
+    if (!x0) continue;
+    const CoordNT cx0(*x0);
+    std::vector<CoordNT> ys;
+    for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
+      const XCurve& c = e->curve();
+      if (less(c.left().x(), cx0) && less(cx0, c.right().x())) ys.push_back(y_at(c, *x0));
+    }
+    std::sort(ys.begin(), ys.end(), less);
+    std::optional<Point2> best;
+    double tallest = -1;
+    for (std::size_t j = 0; j + 1 < ys.size(); ++j) {
+      const double h = CGAL::to_double(ys[j + 1]) - CGAL::to_double(ys[j]);
+      if (h <= tallest) continue;
+      const std::optional<Rational> y = strictly_between(ys[j], ys[j + 1]);
+      if (!y) continue;
+      const Point2 p{*x0, *y};
+      if (impl_->set.oriented_side(op(p)) != CGAL::ON_POSITIVE_SIDE) continue;
+      best = p;
+      tallest = h;
+    }
+    if (best && contains(*best) && !on_boundary(*best)) return best;
+  }
+  throw std::logic_error("cell region: no interior point found in a nonempty region");
 }
 
 CellRegion swept_segment_region(const SweptSegment& s, const Rational& slack, bool validate) {
@@ -461,13 +734,8 @@ CellRegion swept_segment_region(const SweptSegment& s, const Rational& slack, bo
   }
   CellRegion out;
   out.impl_->set.join(b.polys.begin(), b.polys.end());
-  RegionStats st = b.stats;
-  for_each_cycle(out.impl_->set, [&](const GPolygon& pg, bool hole) {
-    ++(hole ? st.holes : st.polygons);
-    for (auto it = pg.curves_begin(); it != pg.curves_end(); ++it)
-      ++(it->is_circular() ? st.arcs : st.segments);
-  });
-  out.impl_->stats = st;
+  out.impl_->stats = b.stats;
+  count_boundary(out.impl_->set, out.impl_->stats);
   return out;
 }
 

@@ -26,11 +26,24 @@
 // the independent check: every point it accepts is in the region, and every
 // rational point of the region is within the region's slack of the cut
 // (tests/cell_region_test.cpp).
+//
+// The Boolean operations (intersection, region_union, components) are CGAL's
+// regularized ones: a region is a closed regular set (the closure of its
+// interior), and so is every result. A union is the exact union. An
+// intersection is the closure of the interior of the exact intersection: where
+// the operands only touch (at boundary points, or along a boundary curve from
+// opposite sides) that part is dropped, and the result can be empty while the
+// closed sets meet. A certified outer set (DR, chapter 5) that must keep such
+// a touching (a realization of measure zero) tests touches_or_intersects,
+// which decides whether the closed sets meet; intersects decides whether the
+// interiors meet, i.e. whether the intersection is nonempty
+// (tests/region_ops_test.cpp checks all of it pointwise).
 #pragma once
 
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "kernel/geometry.h"
@@ -59,22 +72,58 @@ struct RegionCurve {
   bool ccw = true;
 };
 
+// Of an intersection or a union, primitives and tangent_pieces add the
+// operands' and slack is the larger of theirs; a component keeps its region's.
 struct RegionStats {
   int primitives = 0;      // discs, rectangles, sectors, sweep pieces joined
   int tangent_pieces = 0;  // arc pieces bounded by their tangent triangle
   int polygons = 0, holes = 0, arcs = 0, segments = 0;  // of the result
-  Rational slack;  // mm: every point of the region is within this of the exact set
+  // mm: every point of the region is within this of the exact set. A union
+  // lies within it of the union of the exact sets; an intersection within it
+  // of each operand's exact set (in their intersection with both grown by it,
+  // which can be farther than that from their exact intersection where they
+  // cross at a shallow angle).
+  Rational slack;
+};
+
+// A rational box [xmin, xmax] x [ymin, ymax].
+struct RegionBox {
+  Rational xmin, ymin, xmax, ymax;
 };
 
 class CellRegion {
  public:
-  CellRegion();
+  CellRegion();  // the empty region
   ~CellRegion();
+  CellRegion(const CellRegion&);
+  CellRegion& operator=(const CellRegion&);
   CellRegion(CellRegion&&) noexcept;
   CellRegion& operator=(CellRegion&&) noexcept;
 
   // Is p in the closed region? Exact.
   bool contains(const Point2& p) const;
+  // Is p on its boundary (in the region, not in its interior)? Exact.
+  bool on_boundary(const Point2& p) const;
+  bool is_empty() const;
+  // Do the interiors meet (is intersection(*this, other) nonempty)?
+  bool intersects(const CellRegion& other) const;
+  // Do the closed regions meet (also where they only touch)?
+  bool touches_or_intersects(const CellRegion& other) const;
+  // The connected components of the closed region, one region per polygon
+  // with holes of the set (parts that touch at a point are one, its outer
+  // boundary or a hole pinched there): every point of the region is in
+  // exactly one of them, and no two touch.
+  std::vector<CellRegion> components() const;
+  // A box containing the region, its sides rounded outward to rationals of
+  // small denominator within 1e-9 mm of the region's extremes; nullopt when
+  // empty.
+  std::optional<RegionBox> bbox() const;
+  // A rational point of the interior (not on the boundary), checked exactly
+  // before it is returned; nullopt when empty. It lies on a vertical line
+  // through a rational x between two vertices of the boundary, between two
+  // consecutive crossings of the boundary with it (the widest such slab
+  // first, the tallest such gap in it).
+  std::optional<Point2> interior_point() const;
   const RegionStats& stats() const;
   // The boundary: one list of curves per outer boundary and per hole.
   std::vector<std::vector<RegionCurve>> boundary() const;
@@ -85,7 +134,17 @@ class CellRegion {
   std::unique_ptr<Impl> impl_;
   friend CellRegion swept_segment_region(const SweptSegment& s, const Rational& slack,
                                          bool validate);
+  friend CellRegion intersection(const CellRegion& a, const CellRegion& b);
+  friend CellRegion region_union(const CellRegion& a, const CellRegion& b);
 };
+
+// The regularized intersection: the closure of the interior of a ∩ b (the
+// parts where a and b only touch are dropped; see touches_or_intersects).
+// Its slack is the larger of theirs.
+CellRegion intersection(const CellRegion& a, const CellRegion& b);
+// The union a ∪ b (exact: the union of closed regular sets is regular). Its
+// slack is the larger of theirs.
+CellRegion region_union(const CellRegion& a, const CellRegion& b);
 
 // The region of a swept segment, within `slack` (> 0) of the exact set.
 // `validate` checks every primitive with CGAL's polygon validation (tests).
