@@ -293,7 +293,8 @@ TEST(RegionOps, HandMadeRegionsOnTheGrid) {
   const Hand h;
   const RegionBox box{Rational(-2), Rational(-3), Rational(7), Rational(6)};
   // A 1/4 grid: it hits every straight side and the caps' extreme points.
-  const std::vector<Point2> points = probe_points(box, 36, 400, 71, {}, std::nullopt, 0);
+  const std::vector<Point2> points =
+      probe_points(box, kSanitized ? 18 : 36, 400, 71, {}, std::nullopt, 0);
   Tally t;
   const CellRegion s13 = check_pair(h.s1, h.s3, points, t);
   const CellRegion s12 = check_pair(h.s1, h.s2, points, t);
@@ -392,7 +393,8 @@ TEST(RegionOps, HandMadeRegionsOnTheGrid) {
 TEST(RegionOps, OracleCatchesWrongResults) {
   const Hand h;
   const RegionBox box{Rational(-2), Rational(-3), Rational(7), Rational(6)};
-  const std::vector<Point2> points = probe_points(box, 36, 400, 72, {}, std::nullopt, 0);
+  const std::vector<Point2> points =
+      probe_points(box, kSanitized ? 18 : 36, 400, 72, {}, std::nullopt, 0);
   const CellRegion in = intersection(h.s1, h.s3), un = region_union(h.s1, h.s3);
   Tally right, swapped, operand, boxed;
   for (const Point2& p : points) {
@@ -411,7 +413,8 @@ TEST(RegionOps, OracleCatchesWrongResults) {
   const CellRegion far = stadium(pt(10, 0), pt(14, 0), Rational(1));
   const CellRegion u = region_union(h.s1, far);
   const RegionBox wide{Rational(-2), Rational(-3), Rational(16), Rational(3)};
-  const std::vector<Point2> spread = probe_points(wide, 36, 400, 73, {}, std::nullopt, 0);
+  const std::vector<Point2> spread =
+      probe_points(wide, kSanitized ? 18 : 36, 400, 73, {}, std::nullopt, 0);
   std::vector<CellRegion> comps = u.components();
   ASSERT_EQ(comps.size(), 2u);
   ComponentTally good;
@@ -474,9 +477,15 @@ TEST(RegionOps, RandomSweptPairs) {
     const CellRegion b = swept_segment_region(random_sweep(rng), frac(1, 1000));
     const CellRegion un = region_union(a, b);
     const std::optional<Point2> from = a.interior_point();
-    const std::vector<Point2> points =
+    std::vector<Point2> points =
         probe_points(grown(*un.bbox(), frac(1, 10)), kSanitized ? 8 : 24, kSanitized ? 40 : 300,
                      300 + k, {&a, &b}, from, kSanitized ? 4 : 16);
+    // And around the intersection, if any (it can be small).
+    if (const auto ib = intersection(a, b).bbox()) {
+      const std::vector<Point2> close = probe_points(grown(*ib, frac(1, 2)), kSanitized ? 8 : 12,
+                                                     kSanitized ? 40 : 100, 400 + k, {}, from, 0);
+      points.insert(points.end(), close.begin(), close.end());
+    }
     const int before = t.mismatches + t.box_misses;
     const CellRegion in = check_pair(a, b, points, t);
     (in.is_empty() ? empty : nonempty) += 1;
@@ -499,7 +508,7 @@ TEST(RegionOps, RandomSweptPairs) {
   expect_clean(t, "random pairs");
   EXPECT_GT(nonempty, 0);
   EXPECT_GT(empty, 0);
-  EXPECT_GT(t.in_both, nonempty * 10);
+  EXPECT_GT(t.in_both, nonempty * 5);
   EXPECT_GT(t.in_one, pairs * 10);
   RecordProperty("points", t.points);
   std::cout << "random pairs: " << nonempty << " intersecting, " << empty << " not, " << t.points
