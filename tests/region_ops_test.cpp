@@ -530,9 +530,9 @@ SweptSegment moved(SweptSegment s, const Rational& dx) {
   return s;
 }
 
-class Fixtures : public ::testing::TestWithParam<testing_support::Fixture> {};
+class FixtureRegions : public ::testing::TestWithParam<testing_support::Fixture> {};
 
-TEST_P(Fixtures, OverlappingCellRegions) {
+TEST_P(FixtureRegions, OverlappingCellRegions) {
   const auto& f = GetParam();
   ContactModel model{load_task(f.task.string())};
   Topology topo = topology(model);
@@ -676,10 +676,10 @@ std::vector<testing_support::Fixture> ops_fixtures() {
   return out;
 }
 
-INSTANTIATE_TEST_SUITE_P(Fixtures, Fixtures,
+INSTANTIATE_TEST_SUITE_P(Fixtures, FixtureRegions,
                          ::testing::ValuesIn(testing_support::split_long(ops_fixtures(), false)),
                          testing_support::ParamName{});
-INSTANTIATE_TEST_SUITE_P(Long, Fixtures,
+INSTANTIATE_TEST_SUITE_P(Long, FixtureRegions,
                          ::testing::ValuesIn(testing_support::split_long(ops_fixtures(), true)),
                          testing_support::ParamName{});
 
