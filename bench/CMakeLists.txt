@@ -30,3 +30,11 @@ target_compile_options(fineplan_envelope_bench PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(fineplan_envelope_bench PRIVATE
   FINEPLAN_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
   FINEPLAN_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+
+# The states of chapter 5 (issue 12; bench/RESULTS.md "States"):
+#   <dir>/bench/fineplan_states_bench [benchmark flags]
+add_executable(fineplan_states_bench states_bench.cpp)
+target_link_libraries(fineplan_states_bench PRIVATE fineplan::io benchmark::benchmark)
+target_compile_options(fineplan_states_bench PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(fineplan_states_bench PRIVATE
+  FINEPLAN_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")

@@ -111,15 +111,22 @@ StateModel::Estimate StateModel::estimate(const Rational& x, const Rational& y,
                                           const Orientation& phi, const Vec3& g) const {
   Estimate out;
   out.significant = significant(model_.task(), g);
+  // The partition query decides every contact's CU once (its `contacts`) and
+  // the part; DC(E) is then a lookup per contact of the state.
+  const PartitionResult part = partition(model_, cu_, x, y, phi);
+  std::vector<char> held(model_.contacts().size(), 0);
+  for (int h : part.contacts) held[static_cast<std::size_t>(h)] = 1;
   for (const ObservableState& s : states_) {
-    if (!config_observable(s.state, x, y, phi)) continue;
+    const bool dc = std::all_of(s.contacts.begin(), s.contacts.end(),
+                                [&](int h) { return held[static_cast<std::size_t>(h)] != 0; });
+    if (!dc) continue;
     if (out.significant && !force_observable(s.state, phi, g)) continue;
     out.candidates.push_back(s.state);
   }
   const Vec3 eps{force_.eps_fx, force_.eps_fy, force_.eps_ftau};
   bool zero_possible = true;
   for (std::size_t i = 0; i < 3; ++i) zero_possible = zero_possible && abs(g[i]) <= eps[i];
-  out.free_possible = zero_possible && partition(model_, cu_, x, y, phi).part != Part::CiI;
+  out.free_possible = zero_possible && part.part != Part::CiI;
   return out;
 }
 

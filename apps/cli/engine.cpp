@@ -1,9 +1,18 @@
 #include "apps/cli/engine.h"
 
+#include <iostream>
+
 #include "apps/cli/args.h"
 #include "apps/cli/output.h"
 
 namespace fineplan::cli {
+
+void warn_without_rho(const ContactModel& model) {
+  if (model.task().rho_given) return;
+  std::cerr << "fineplan: warning: " << model.task().file
+            << " gives no rho; torques are divided by rho = 1 mm (add `rho: LENGTH` to the task, "
+               "thesis 2.4.2)\n";
+}
 
 EnvelopeRun envelope_run(const ContactModel& model, const std::string& slack_text) {
   Rational slack = default_envelope_slack(model.task());
@@ -38,6 +47,7 @@ const EnvelopeRun& Engine::envelopes() {
 
 const StateModel& Engine::states() {
   if (!states_) {
+    warn_without_rho(model_);
     const Topology& topo = topology();
     set_activity("computing the states' observation domains of " + model_.task().file);
     states_.emplace(model_, topo);

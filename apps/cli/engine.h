@@ -19,6 +19,10 @@ struct EnvelopeRun {
 };
 EnvelopeRun envelope_run(const ContactModel& model, const std::string& slack_text);
 
+// The warning of INTERFACE §1 for the commands that use forces or motion
+// directions: the task gives no rho (standard error).
+void warn_without_rho(const ContactModel& model);
+
 // Built on first use.
 class Engine {
  public:

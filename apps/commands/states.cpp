@@ -11,6 +11,7 @@
 
 #include "apps/cli/args.h"
 #include "apps/cli/command.h"
+#include "apps/cli/engine.h"
 #include "apps/cli/output.h"
 #include "cspace/topology.h"
 #include "io/states_output.h"
@@ -45,10 +46,7 @@ int States::run() {
   OutputPlan out;
   out.file(json_, "--json");
   ContactModel model = load_model(task_.path);
-  if (!model.task().rho_given)
-    std::cerr << "fineplan: warning: " << model.task().file
-              << " gives no rho; torques are divided by rho = 1 mm (add `rho: LENGTH` to the "
-                 "task, thesis 2.4.2)\n";
+  warn_without_rho(model);
   const auto t0 = std::chrono::steady_clock::now();
   Topology topo;
   {
