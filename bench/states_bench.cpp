@@ -14,6 +14,12 @@
 //                  midpoints at the cells' samples) with a reaction of each
 //                  contact's friction cone scaled past the threshold (half of
 //                  them), or with no force (a quarter), or pulled (a quarter).
+//   operators/NAME the operator sets of every state (OperatorModel) from the
+//                  StateModel's CUr envelopes;
+//   outcomes/NAME  one OperatorModel::outcomes in phase 2 (with velocity
+//                  uncertainty), over 512 (state, direction) pairs: every
+//                  state in turn, directions with integer components in
+//                  [-3, 3].
 // Fixtures: block_corner (its own tolerances) and every corpus task that is
 // not a long one, with the default task's tolerances where it has none. The
 // float build of the states does not exist yet. Queries from a
@@ -27,6 +33,7 @@
 #include "cspace/topology.h"
 #include "io/task_yaml.h"
 #include "states/observation.h"
+#include "states/operators.h"
 #include "states/reaction.h"
 
 namespace fineplan {
@@ -103,6 +110,34 @@ void register_all() {
       }
       st.counters["candidates"] =
           static_cast<double>(candidates) / static_cast<double>(st.iterations());
+    })->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("operators/" + f.name).c_str(),
+                                 [model, topo, sm](benchmark::State& st) {
+                                   for (auto _ : st) {
+                                     OperatorModel ops(*model, *topo, sm->cur());
+                                     benchmark::DoNotOptimize(ops.stats());
+                                   }
+                                 })
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1);
+    auto ops = std::make_shared<OperatorModel>(*model, *topo, sm->cur());
+    benchmark::RegisterBenchmark(("outcomes/" + f.name).c_str(), [ops](benchmark::State& st) {
+      std::mt19937_64 rng(42);
+      std::uniform_int_distribution<long> d(-3, 3);
+      std::vector<std::pair<int, Vec3>> qs;
+      const int n = ops->size();
+      while (qs.size() < 512) {
+        const Vec3 t{Rational(d(rng)), Rational(d(rng)), Rational(d(rng))};
+        if (sgn(t[0]) == 0 && sgn(t[1]) == 0 && sgn(t[2]) == 0) continue;
+        qs.emplace_back(static_cast<int>(qs.size()) % n, t);
+      }
+      std::size_t i = 0, listed = 0;
+      for (auto _ : st) {
+        const auto& q = qs[i++ % qs.size()];
+        const Outcomes o = ops->outcomes(q.first, q.second, Phase::Two);
+        listed += o.states.size() + (o.self ? 1 : 0) + (o.free ? 1 : 0);
+      }
+      st.counters["outcomes"] = static_cast<double>(listed) / static_cast<double>(st.iterations());
     })->Unit(benchmark::kMicrosecond);
   }
 }

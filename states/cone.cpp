@@ -1,7 +1,10 @@
 #include "states/cone.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstddef>
+#include <optional>
 #include <sstream>
 
 namespace fineplan {
@@ -171,28 +174,109 @@ std::string to_string(const Vec3& v) {
 
 Cone::Cone() : normals_(dual_vectors({})) {}
 
-Cone Cone::from_generators(const std::vector<Vec3>& generators) {
-  const std::vector<Vec3> g = canonical(generators);
-  if (g.size() > kDirectLimit) {
-    // Incrementally: a generator inside the cone so far changes nothing; one
-    // outside makes the cone of the extreme rays so far and itself. Each step
-    // enumerates a few dozen vectors instead of all k (O(k r^3), r the number
-    // of extreme rays, against O(k^3)).
-    Cone cur = from_generators({g.begin(), g.begin() + static_cast<std::ptrdiff_t>(kDirectLimit)});
-    for (std::size_t i = kDirectLimit; i < g.size(); ++i) {
-      if (cur.contains(g[i])) continue;
-      std::vector<Vec3> next = cur.generators();
-      next.push_back(g[i]);
-      cur = from_generators(next);
-    }
-    return cur;
-  }
+Cone Cone::direct(const std::vector<Vec3>& g) {
   Cone out;
   out.normals_ = dual_vectors(g);
   out.generators_ = dual_vectors(out.normals_);
   out.dimension_ = rank3(g);
   out.lineality_ = 3 - rank3(out.normals_);
   return out;
+}
+
+std::optional<Cone> Cone::pointed_hull(const std::vector<Vec3>& g) {
+  // A direction c with c . g > 0 for every generator: the sum of the
+  // generators scaled to unit l1 norm, in doubles, rounded to small integers
+  // (a guess, checked exactly below; an exact sum would carry the product of
+  // every generator's scale).
+  std::array<double, 3> cd{0, 0, 0};
+  for (const Vec3& v : g) {
+    const std::array<double, 3> d{v[0].get_d(), v[1].get_d(), v[2].get_d()};
+    const double l1 = std::abs(d[0]) + std::abs(d[1]) + std::abs(d[2]);
+    if (!(l1 > 0) || !std::isfinite(l1)) return std::nullopt;
+    for (std::size_t i = 0; i < 3; ++i) cd[i] += d[i] / l1;
+  }
+  const double top = std::max({std::abs(cd[0]), std::abs(cd[1]), std::abs(cd[2])});
+  if (!(top > 0)) return std::nullopt;
+  Vec3 c;
+  for (std::size_t i = 0; i < 3; ++i) c[i] = Rational(static_cast<long>(std::lround(cd[i] / top * (1 << 20))));
+  std::vector<Rational> h;  // c . g
+  h.reserve(g.size());
+  for (const Vec3& v : g) {
+    h.push_back(dot3(c, v));
+    if (sgn(h.back()) <= 0) return std::nullopt;
+  }
+  // The central projection onto the plane c . x = 1, in a basis (u, w) of
+  // c's orthogonal plane, and its convex hull (Andrew's monotone chain;
+  // collinear points are dropped). Without a division: a point is
+  // (u . g, w . g) / (c . g) with c . g > 0, so coordinates compare by cross
+  // multiplication, and the orientation of three projected points is s0 times
+  // the sign of det[g_o, g_a, g_b] (s0 the orientation of the basis about c).
+  auto [u, w] = orthogonal_basis(c);
+  const int s0 = sgn(dot3(cross3(u, w), c));
+  struct P {
+    Rational x, y, h;
+    std::size_t i;
+  };
+  std::vector<P> pts;
+  pts.reserve(g.size());
+  for (std::size_t i = 0; i < g.size(); ++i)
+    pts.push_back({dot3(u, g[i]), dot3(w, g[i]), std::move(h[i]), i});
+  std::sort(pts.begin(), pts.end(), [](const P& a, const P& b) {
+    const int cx = cmp(a.x * b.h, b.x * a.h);
+    return cx < 0 || (cx == 0 && a.y * b.h < b.y * a.h);
+  });
+  auto turn = [&](const P& o, const P& a, const P& b) {
+    return s0 * sgn(dot3(g[o.i], cross3(g[a.i], g[b.i])));
+  };
+  std::vector<P> hull;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t start = hull.size();
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      const P& p = pass == 0 ? pts[k] : pts[pts.size() - 1 - k];
+      while (hull.size() >= start + 2 && turn(hull[hull.size() - 2], hull.back(), p) <= 0)
+        hull.pop_back();
+      hull.push_back(p);
+    }
+    hull.pop_back();  // the last point starts the other chain
+  }
+  if (hull.size() < 3) {
+    std::vector<Vec3> ends;
+    for (const P& p : hull) ends.push_back(g[p.i]);
+    if (ends.empty()) ends.push_back(g.front());
+    return direct(ends);
+  }
+  Cone out;
+  out.normals_.clear();  // {0}'s
+  for (const P& p : hull) out.generators_.push_back(g[p.i]);
+  const std::size_t n = out.generators_.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    Vec3 a = primitive(cross3(out.generators_[k], out.generators_[(k + 1) % n]));
+    if (sgn(dot3(a, out.generators_[(k + 2) % n])) < 0) a = negate3(a);
+    out.normals_.push_back(std::move(a));
+  }
+  out.dimension_ = 3;
+  out.lineality_ = 0;
+  return out;
+}
+
+Cone Cone::from_generators(const std::vector<Vec3>& generators) {
+  const std::vector<Vec3> g = canonical(generators);
+  // More than three generators of a pointed cone: the 2D hull of their
+  // central projection (O(k log k)).
+  if (g.size() > 3)
+    if (auto hull = pointed_hull(g)) return std::move(*hull);
+  if (g.size() <= kDirectLimit) return direct(g);
+  // Otherwise incrementally: a generator inside the cone so far changes
+  // nothing; one outside makes the cone of the extreme rays so far and itself
+  // (O(k r^3), r the number of extreme rays, against O(k^3)).
+  Cone cur = direct({g.begin(), g.begin() + static_cast<std::ptrdiff_t>(kDirectLimit)});
+  for (std::size_t i = kDirectLimit; i < g.size(); ++i) {
+    if (cur.contains(g[i])) continue;
+    std::vector<Vec3> next = cur.generators();
+    next.push_back(g[i]);
+    cur = direct(next);
+  }
+  return cur;
 }
 
 Cone Cone::from_normals(const std::vector<Vec3>& normals) {

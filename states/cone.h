@@ -24,6 +24,7 @@
 // against CGAL's exact linear-programming solver.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,12 @@ class Cone {
   friend bool operator==(const Cone& a, const Cone& b);
 
  private:
+  // The enumeration on all of `g` (canonical) at once.
+  static Cone direct(const std::vector<Vec3>& g);
+  // When some c has c . g > 0 for every generator (found by a guess): the
+  // pointed cone from the convex hull of the central projection.
+  static std::optional<Cone> pointed_hull(const std::vector<Vec3>& g);
+
   std::vector<Vec3> generators_, normals_;
   int dimension_ = 0, lineality_ = 0;
 };

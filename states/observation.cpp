@@ -7,19 +7,6 @@
 #include "uncertainty/position.h"
 
 namespace fineplan {
-namespace {
-
-bool turn_in(const TurnRange& range, const Turn& t) {
-  if (range.whole) return true;
-  return direction_in_arc(range.from.direction(), range.to.direction(), t.direction());
-}
-
-bool ranges_overlap(const TurnRange& a, const TurnRange& b) {
-  if (a.whole || b.whole) return true;
-  return turn_in(a, b.from) || turn_in(b, a.from);
-}
-
-}  // namespace
 
 bool ForceDomain::contains(const Vec3& g) const {
   return std::all_of(halfspaces.begin(), halfspaces.end(),

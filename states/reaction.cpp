@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <optional>
+#include <stdexcept>
 
 #include "uncertainty/envelope.h"
 #include "uncertainty/normals.h"
@@ -247,60 +248,137 @@ ReactionUncertainty reaction_uncertainty(const Task& task) {
   return out;
 }
 
+namespace {
+
+// The zone of the contact point and the directions of one contact's reaction
+// under deviation (5.4.2): gripper frame on `range`, or world frame on a
+// range of at most 90 degrees. nullopt: the normal bound does not exist.
+struct ContactZone {
+  std::vector<Point2> points, directions;
+};
+
+// The points of the arcs {R(theta) z : theta in range} hull, for a range of at
+// most 90 degrees: R(A) z, R(B) z and the meeting point of their tangents.
+void arc_hulls(const std::vector<Point2>& zone, const TurnRange& range, std::vector<Point2>& out) {
+  for (const Point2& z : zone) {
+    const Point2 p1 = range.from.apply(z), p2 = range.to.apply(z);
+    out.push_back(p1);
+    if (p1 == p2) continue;
+    out.push_back(p2);
+    const Rational n2 = z.x * z.x + z.y * z.y;
+    const Rational k = n2 / (n2 + p1.x * p2.x + p1.y * p2.y);
+    out.push_back({(p1.x + p2.x) * k, (p1.y + p2.y) * k});
+  }
+}
+
+std::optional<ContactZone> contact_zone(const ContactModel& model, const ReactionUncertainty& u,
+                                        const std::vector<int>& contacts, int id,
+                                        const TurnRange& range, const Rational& mu, bool world) {
+  const Task& task = model.task();
+  const Polygon& part = task.moving.vertices;
+  const BasicContact& c = model.contacts()[static_cast<std::size_t>(id)];
+  const Polygon& obj = task.statics[static_cast<std::size_t>(c.object)].vertices;
+  if (world && (range.whole || !within_quarter(range.from, range.to)))
+    throw std::invalid_argument("world_contact_reaction: a range of more than 90 degrees");
+  ContactZone out;
+  std::vector<Point2> zone;
+  if (c.type == ContactType::VertexOnEdge) {
+    const auto& tau = u.tau_static[static_cast<std::size_t>(c.object)]
+                                  [static_cast<std::size_t>(c.fixed) % obj.size()];
+    if (!tau) return std::nullopt;
+    const Point2& a1 = vertex(obj, c.fixed);
+    const Point2& a2 = vertex(obj, c.fixed + 1);
+    const Point2 nu{a2.y - a1.y, a1.x - a2.x};
+    const std::vector<Point2> fixed{turned(plus_minus(nu, -mu), -*tau), nu,
+                                    turned(plus_minus(nu, mu), *tau)};
+    // The static edge's normal is fixed in the world and turns in the gripper.
+    out.directions = world ? fixed : turning_directions(fixed, range);
+    zone_points(vertex(part, c.moving), u.tau_g, u.r_v, zone);
+  } else {
+    const auto& tau = u.tau_moving[static_cast<std::size_t>(c.moving) % part.size()];
+    if (!tau) return std::nullopt;
+    const Point2& b1 = vertex(part, c.moving);
+    const Point2& b2 = vertex(part, c.moving + 1);
+    const Point2 n{b1.y - b2.y, b2.x - b1.x};  // -nu_b
+    const std::vector<Point2> fixed{turned(plus_minus(n, -mu), -*tau), n,
+                                    turned(plus_minus(n, mu), *tau)};
+    // The moving edge's normal is fixed in the gripper and turns in the world:
+    // within 90 degrees, every direction is in the cone of those at the ends.
+    out.directions = fixed;
+    if (world) {
+      out.directions.clear();
+      for (const Turn& end : {range.from, range.to})
+        for (const Point2& d : fixed) out.directions.push_back(end.apply(d));
+    }
+    if (auto k = pinned_end(model, contacts, c)) {
+      zone_points(vertex(part, *k), u.tau_g, u.r_v, zone);
+    } else {
+      zone_points(b1, u.tau_g, u.r_v, zone);
+      zone_points(b2, u.tau_g, u.r_v, zone);
+    }
+  }
+  // The lever in the world is the gripper-frame lever turned by the real
+  // gripper orientation.
+  if (world)
+    arc_hulls(zone, range, out.points);
+  else
+    out.points = std::move(zone);
+  return out;
+}
+
+// For one direction d, W_z(d) = (d, (z x d) / rho) differs between the points
+// only in its torque, which is linear in z: the points of least and greatest
+// z x d are enough.
+std::vector<Vec3> zone_generators(const ContactZone& zone, const Rational& rho) {
+  std::vector<Vec3> gens;
+  for (const Point2& d : zone.directions) {
+    const Point2 *lo = &zone.points.front(), *hi = &zone.points.front();
+    Rational t_lo = cross(*lo, d), t_hi = t_lo;
+    for (const Point2& z : zone.points) {
+      const Rational t = cross(z, d);
+      if (t < t_lo) {
+        t_lo = t;
+        lo = &z;
+      }
+      if (t > t_hi) {
+        t_hi = t;
+        hi = &z;
+      }
+    }
+    gens.push_back(wrench(*lo, d, rho));
+    if (hi != lo) gens.push_back(wrench(*hi, d, rho));
+  }
+  return gens;
+}
+
+}  // namespace
+
+std::optional<std::vector<Vec3>> uncertain_contact_reaction(
+    const ContactModel& model, const ReactionUncertainty& u, const std::vector<int>& contacts,
+    int id, const TurnRange& range, const Rational& mu, const Rational& rho) {
+  auto zone = contact_zone(model, u, contacts, id, range, mu, false);
+  if (!zone) return std::nullopt;
+  return zone_generators(*zone, rho);
+}
+
+std::optional<std::vector<Vec3>> world_contact_reaction(const ContactModel& model,
+                                                        const ReactionUncertainty& u,
+                                                        const std::vector<int>& contacts, int id,
+                                                        const TurnRange& range, const Rational& mu,
+                                                        const Rational& rho) {
+  auto zone = contact_zone(model, u, contacts, id, range, mu, true);
+  if (!zone) return std::nullopt;
+  return zone_generators(*zone, rho);
+}
+
 Cone uncertain_reaction(const ContactModel& model, const ReactionUncertainty& u,
                         const std::vector<int>& contacts, const TurnRange& range,
                         const Rational& mu, const Rational& rho) {
-  const Task& task = model.task();
-  const Polygon& part = task.moving.vertices;
   std::vector<Vec3> gens;
   for (int id : contacts) {
-    const BasicContact& c = model.contacts()[static_cast<std::size_t>(id)];
-    const Polygon& obj = task.statics[static_cast<std::size_t>(c.object)].vertices;
-    std::vector<Point2> points, directions;
-    if (c.type == ContactType::VertexOnEdge) {
-      const auto& tau = u.tau_static[static_cast<std::size_t>(c.object)]
-                                    [static_cast<std::size_t>(c.fixed) % obj.size()];
-      if (!tau) return Cone::whole_space();
-      const Point2& a1 = vertex(obj, c.fixed);
-      const Point2& a2 = vertex(obj, c.fixed + 1);
-      const Point2 nu{a2.y - a1.y, a1.x - a2.x};
-      directions = turning_directions(
-          {turned(plus_minus(nu, -mu), -*tau), nu, turned(plus_minus(nu, mu), *tau)}, range);
-      zone_points(vertex(part, c.moving), u.tau_g, u.r_v, points);
-    } else {
-      const auto& tau = u.tau_moving[static_cast<std::size_t>(c.moving) % part.size()];
-      if (!tau) return Cone::whole_space();
-      const Point2& b1 = vertex(part, c.moving);
-      const Point2& b2 = vertex(part, c.moving + 1);
-      const Point2 n{b1.y - b2.y, b2.x - b1.x};  // -nu_b
-      directions = {turned(plus_minus(n, -mu), -*tau), n, turned(plus_minus(n, mu), *tau)};
-      if (auto k = pinned_end(model, contacts, c)) {
-        zone_points(vertex(part, *k), u.tau_g, u.r_v, points);
-      } else {
-        zone_points(b1, u.tau_g, u.r_v, points);
-        zone_points(b2, u.tau_g, u.r_v, points);
-      }
-    }
-    // For one direction d, W_z(d) = (d, (z x d) / rho) differs between the
-    // points only in its torque, which is linear in z: the points of least and
-    // greatest z x d are enough.
-    for (const Point2& d : directions) {
-      const Point2 *lo = &points.front(), *hi = &points.front();
-      Rational t_lo = cross(*lo, d), t_hi = t_lo;
-      for (const Point2& z : points) {
-        const Rational t = cross(z, d);
-        if (t < t_lo) {
-          t_lo = t;
-          lo = &z;
-        }
-        if (t > t_hi) {
-          t_hi = t;
-          hi = &z;
-        }
-      }
-      gens.push_back(wrench(*lo, d, rho));
-      if (hi != lo) gens.push_back(wrench(*hi, d, rho));
-    }
+    auto g = uncertain_contact_reaction(model, u, contacts, id, range, mu, rho);
+    if (!g) return Cone::whole_space();
+    gens.insert(gens.end(), g->begin(), g->end());
   }
   return Cone::from_generators(gens);
 }

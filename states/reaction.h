@@ -116,6 +116,28 @@ Cone uncertain_reaction(const ContactModel& model, const ReactionUncertainty& u,
                         const std::vector<int>& contacts, const TurnRange& range,
                         const Rational& mu, const Rational& rho);
 
+// One contact's part of uncertain_reaction: the generators for contact `id`
+// in the contact set `contacts` (which may pin an end of a moving edge);
+// nullopt when its normal bound does not exist (all of F3). With mu = 0 it
+// holds the contact's C-surface normals W_z(n) under deviation (the normal
+// cones N_h of the operator sets, STATES.md S18-S20).
+std::optional<std::vector<Vec3>> uncertain_contact_reaction(
+    const ContactModel& model, const ReactionUncertainty& u, const std::vector<int>& contacts,
+    int id, const TurnRange& range, const Rational& mu, const Rational& rho);
+
+// The same in the world frame, Rot3(theta) g for the real gripper
+// orientations theta of `range` (at most 90 degrees, else
+// std::invalid_argument): the lever turned along the arcs of the zone's
+// points (each arc in its hull triangle, whose apex is rational), the static
+// edge's directions fixed, the moving edge's turned to both ends of the range.
+// For the operator sets (STATES.md S18-S20), which pair forces with world
+// directions t.
+std::optional<std::vector<Vec3>> world_contact_reaction(const ContactModel& model,
+                                                        const ReactionUncertainty& u,
+                                                        const std::vector<int>& contacts, int id,
+                                                        const TurnRange& range, const Rational& mu,
+                                                        const Rational& rho);
+
 // The pieces of real orientations where the state can be realized under the
 // deviations of CUr: the cells of the sweep where every contact of the state
 // has a CUr envelope cell (the contact can occur there under deviation), in

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -331,6 +332,62 @@ TEST(Cli, EstimateAtTheGoalAndInABatch) {
   Outcome bad = run("fineplan", "estimate default 50 25 0 0 5 1x");
   EXPECT_EQ(bad.status, 2) << bad.out;
   EXPECT_NE(bad.out.find("TAU"), std::string::npos) << bad.out;
+  fs::remove_all(d);
+}
+
+TEST(Cli, OutcomesAtTheGoalAndInABatch) {
+  // At the goal (50, 25, 0) the block sits on the floor against the wall: a
+  // push into the corner (-1, -1, 0) is balanced (self) and cannot lose
+  // contact; a pull away (1, 1, 0) loses contact and cannot stay; a slide
+  // along the floor away from the wall (1, 0, 0) can leave for a state with
+  // fewer contacts.
+  Outcome goal = run_json("fineplan", "locate default 50 25 0");
+  const auto goal_state = nlohmann::json::parse(goal.out)["state"];
+  auto has = [](const nlohmann::json& list, const char* what) {
+    return std::find(list.begin(), list.end(), nlohmann::json(what)) != list.end();
+  };
+  // --batch: one line a query, the model built once.
+  fs::path d = temp_dir();
+  write(d / "q.txt", "50 25 0 -1 -1 0\n# a comment\n50 25 0 1 1 0\n50 25 0 1 0 0\n");
+  Outcome batch = run_json("fineplan", "outcomes default --batch " + (d / "q.txt").string());
+  ASSERT_EQ(batch.status, 0) << batch.out;
+  std::istringstream lines(batch.out);
+  std::string a, b, c;
+  std::getline(lines, a);
+  std::getline(lines, b);
+  std::getline(lines, c);
+  const auto j = nlohmann::json::parse(a), pull = nlohmann::json::parse(b),
+             slide = nlohmann::json::parse(c);
+  EXPECT_EQ(j["state"]["id"], goal_state["id"]);
+  EXPECT_EQ(j["state"]["contacts"], goal_state["contacts"]);
+  EXPECT_TRUE(has(j["outcomes"], "self")) << a;
+  EXPECT_FALSE(has(j["outcomes"], "free")) << a;
+  EXPECT_TRUE(has(pull["outcomes"], "free")) << b;
+  EXPECT_FALSE(has(pull["outcomes"], "self")) << b;
+  bool fewer = false;
+  for (const auto& o : slide["outcomes"]) {
+    if (!o.is_object()) continue;
+    bool subset = o["contacts"].size() < goal_state["contacts"].size();
+    for (const auto& k : o["contacts"])
+      subset = subset && std::find(goal_state["contacts"].begin(), goal_state["contacts"].end(),
+                                   k) != goal_state["contacts"].end();
+    fewer = fewer || subset;
+  }
+  EXPECT_TRUE(fewer) << c;
+  // A single query gives the batch's line.
+  Outcome push = run_json("fineplan", "outcomes default 50 25 0 -1 -1 0");
+  ASSERT_EQ(push.status, 0) << push.out;
+  EXPECT_EQ(nlohmann::json::parse(push.out), j);
+  // Bad input: a zero direction, a free configuration, a bad number.
+  Outcome zero = run("fineplan", "outcomes default 50 25 0 0 0 0");
+  EXPECT_EQ(zero.status, 2) << zero.out;
+  EXPECT_NE(zero.out.find("zero"), std::string::npos) << zero.out;
+  Outcome free = run("fineplan", "outcomes default 70 40 0 1 0 0");
+  EXPECT_EQ(free.status, 2) << free.out;
+  EXPECT_NE(free.out.find("not in contact"), std::string::npos) << free.out;
+  Outcome bad = run("fineplan", "outcomes default 50 25 0 1 0 q");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("TQ"), std::string::npos) << bad.out;
   fs::remove_all(d);
 }
 

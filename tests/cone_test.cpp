@@ -150,6 +150,41 @@ TEST(Cone, MembershipAgreesWithTheLinearProgram) {
   EXPECT_GT(boundary, 50);
 }
 
+TEST(Cone, LargeGeneratorSetsAgreeWithTheLinearProgram) {
+  // Above 12 generators: the hull of the central projection (pointed cones)
+  // or the incremental enumeration (the others), against the LP.
+  std::mt19937_64 rng(1812);
+  std::uniform_int_distribution<int> count(13, 120);
+  long members = 0, non_members = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<Vec3> gens;
+    const int n = count(rng);
+    for (int i = 0; i < n; ++i) {
+      Vec3 v = random_vec(rng, 9);
+      if (trial % 3 == 0) v[2] = 10;                          // pointed, about the z axis
+      if (trial % 3 == 1) v = {v[0], v[1], v[0] + v[1] + 1};  // near a plane, wider
+      gens.push_back(v);
+    }
+    if (trial % 6 == 1) gens.push_back(negate3(gens.front()));  // a line
+    const Cone cone = Cone::from_generators(gens);
+    for (const Vec3& g : gens) ASSERT_TRUE(cone.contains(g)) << "trial " << trial;
+    for (const Vec3& g : cone.generators()) EXPECT_TRUE(lp_contains(gens, g));
+    EXPECT_TRUE(Cone::from_normals(cone.normals()) == cone) << "trial " << trial;
+    for (int k = 0; k < 25; ++k) {
+      Vec3 x = random_vec(rng, 12);
+      if (trial % 3 == 0) x[2] = 10;
+      if (sgn(x[0]) == 0 && sgn(x[1]) == 0 && sgn(x[2]) == 0) continue;
+      const bool in = cone.contains(x);
+      ASSERT_EQ(in, lp_contains(gens, x)) << "x = " << to_string(x) << ", trial " << trial;
+      (in ? members : non_members) += 1;
+    }
+  }
+  std::cout << "[ cone     ] large sets: " << members << " members, " << non_members
+            << " non-members, each checked by the LP\n";
+  EXPECT_GT(members, 200);
+  EXPECT_GT(non_members, 200);
+}
+
 TEST(Cone, IntersectionAgreesWithTheLinearProgram) {
   std::mt19937_64 rng(1221);
   long meet = 0, apart = 0;

@@ -34,6 +34,7 @@
 #include "tests/support/deviated_world.h"
 #include "tests/support/fixtures.h"
 #include "tests/support/rationals.h"
+#include "tests/support/state_draws.h"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define FINEPLAN_OBSERVATION_SANITIZED 1
@@ -135,29 +136,9 @@ TEST(ForceDomain, Threshold) {
 // ---------------------------------------------------------------------------
 // Deviated worlds.
 
-Orientation orientation_of(const Turn& t) {
-  if (sign(t.w) == 0) return Orientation::infinity();
-  return Orientation::from_t(t.u / t.w);
-}
-
-bool in_window(const Task& task, const Orientation& phi) {
-  if (!task.orientation_window) return true;
-  const auto& w = *task.orientation_window;
-  return w[0] <= phi && phi <= w[1];
-}
-
-// A rational t inside the cell or, one draw in four, just outside an end (by up
-// to `reach` in t), where only deviations realize the state.
-Rational draw_t(const Cell& cell, Sampler& s, const Rational& reach) {
-  const Rational width(1, 1000000);
-  Rational lo = cell.from_minus_infinity ? Rational(-50) : cell.lo.t.bounds(width).first;
-  Rational hi = cell.hi.infinite ? Rational(50) : cell.hi.t.bounds(width).second;
-  if (cell.from_minus_infinity) lo = hi - 50;
-  if (cell.hi.infinite) hi = lo + 50;
-  if (s.chance(4))
-    return s.chance(2) ? Rational(lo - reach * s.unit()) : Rational(hi + reach * s.unit());
-  return lo + (hi - lo) * s.unit();
-}
+using testing_support::draw_t;
+using testing_support::in_window;
+using testing_support::orientation_of;
 
 struct Counts {
   long draws = 0, real_contacts = 0, significant = 0, found = 0, misses = 0, complementary = 0;

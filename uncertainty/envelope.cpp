@@ -30,16 +30,6 @@ bool span_meets(const PrimaryState& s, const OrientationValue& v) {
   return above_lo && below_hi;
 }
 
-bool turn_in(const TurnRange& range, const Turn& t) {
-  if (range.whole) return true;
-  return direction_in_arc(range.from.direction(), range.to.direction(), t.direction());
-}
-
-bool ranges_overlap(const TurnRange& a, const TurnRange& b) {
-  if (a.whole || b.whole) return true;
-  return turn_in(a, b.from) || turn_in(b, a.from);
-}
-
 double turn_radians(const Turn& t) {
   return 2 * std::atan2(t.u.get_d(), t.w.get_d());
 }

@@ -203,6 +203,16 @@ V2<Interval> interval_turn(const Turn& t, const V2<Interval>& v) {
 
 }  // namespace
 
+bool turn_in(const TurnRange& range, const Turn& t) {
+  if (range.whole) return true;
+  return direction_in_arc(range.from.direction(), range.to.direction(), t.direction());
+}
+
+bool ranges_overlap(const TurnRange& a, const TurnRange& b) {
+  if (a.whole || b.whole) return true;
+  return turn_in(a, b.from) || turn_in(b, a.from);
+}
+
 int sign_plus_sqrt(const Rational& a, const Rational& b, const Rational& d) {
   return sign_sqrt<Rational>(a, b, d);
 }

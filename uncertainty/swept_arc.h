@@ -48,6 +48,11 @@ struct TurnRange {
   bool whole = false;
 };
 
+// Is the rotation t in the closed range?
+bool turn_in(const TurnRange& range, const Turn& t);
+// Do the closed ranges meet?
+bool ranges_overlap(const TurnRange& a, const TurnRange& b);
+
 // Sign of a + b sqrt(d), d >= 0, exactly.
 int sign_plus_sqrt(const Rational& a, const Rational& b, const Rational& d);
 

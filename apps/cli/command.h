@@ -43,5 +43,6 @@ std::unique_ptr<Command> make_partition();
 std::unique_ptr<Command> make_motion();
 std::unique_ptr<Command> make_states();
 std::unique_ptr<Command> make_estimate();
+std::unique_ptr<Command> make_outcomes();
 
 }  // namespace fineplan::cli

@@ -55,4 +55,13 @@ const StateModel& Engine::states() {
   return *states_;
 }
 
+const OperatorModel& Engine::operators() {
+  if (!operators_) {
+    const StateModel& s = states();
+    set_activity("computing the states' operator sets of " + model_.task().file);
+    operators_.emplace(model_, s.topology(), s.cur());
+  }
+  return *operators_;
+}
+
 }  // namespace fineplan::cli

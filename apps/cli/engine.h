@@ -7,6 +7,7 @@
 
 #include "cspace/topology.h"
 #include "states/observation.h"
+#include "states/operators.h"
 #include "uncertainty/envelope.h"
 
 namespace fineplan::cli {
@@ -32,12 +33,15 @@ class Engine {
   const EnvelopeRun& envelopes();
   // The states' observation domains (chapter 5) on topology().
   const StateModel& states();
+  // The states' operator sets (chapter 5.6) on states()'s CUr envelopes.
+  const OperatorModel& operators();
 
  private:
   const ContactModel& model_;
   std::optional<Topology> topo_;
   std::optional<EnvelopeRun> run_;
   std::optional<StateModel> states_;
+  std::optional<OperatorModel> operators_;
 };
 
 }  // namespace fineplan::cli

@@ -16,6 +16,7 @@ std::vector<std::unique_ptr<Command>> all_commands() {
   out.push_back(make_motion());
   out.push_back(make_states());
   out.push_back(make_estimate());
+  out.push_back(make_outcomes());
   return out;
 }
 

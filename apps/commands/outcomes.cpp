@@ -1,0 +1,100 @@
+// fineplan outcomes TASK X Y PHI TX TY TQ | --batch FILE: what a commanded
+// direction t = (TX, TY, TQ) (world frame, in (x, y, q = rho phi)) can do
+// from the state at the nominal configuration (X, Y, PHI) (as locate), with
+// the velocity uncertainty (thesis 5.6, phase 2; STATES.md S17-S21): stay
+// ("self", t in TS(E; E)), lose contact ("free", TS(E; empty)) or move to a
+// contiguous state (TS(E; E')). Every listed outcome is possible; an outcome
+// that is not listed cannot happen in any world the tolerances allow.
+#include <CLI/CLI.hpp>
+
+#include "apps/cli/args.h"
+#include "apps/cli/command.h"
+#include "apps/cli/engine.h"
+#include "apps/cli/output.h"
+#include "apps/cli/query.h"
+#include "io/json_output.h"
+
+namespace fineplan::cli {
+namespace {
+
+struct Command3 {
+  Configuration3 c;
+  Vec3 t;
+};
+
+class Outcomes final : public Command {
+ public:
+  const char* name() const override { return "outcomes"; }
+  const char* help() const override {
+    return "what a commanded direction can do from the state of a configuration";
+  }
+  bool exact_only() const override { return true; }
+  void declare(CLI::App& sub) override {
+    task_.declare(sub);
+    config_.declare(sub, "X", "Y", "PHI", "nominal x (mm), exact: 12.5, -7/3", "nominal y (mm)",
+                    "nominal orientation: degrees, or t=P/Q, t=inf");
+    sub.add_option("TX", tx_, "commanded direction, x (world frame)");
+    sub.add_option("TY", ty_, "commanded direction, y (world frame)");
+    sub.add_option("TQ", tq_, "commanded direction, q = rho phi (rho dphi/dt, mm)");
+    batch_.declare(sub);
+    timeout_.declare(sub);
+  }
+  int run() override {
+    timeout_.arm();
+    std::vector<std::string> words = config_.words();
+    words.insert(words.end(), {tx_, ty_, tq_});
+    return run_query(
+        task_, batch_, {"X", "Y", "PHI", "TX", "TY", "TQ"}, words,
+        [](const std::vector<std::string>& w) {
+          Command3 q{configuration_arg(w[0], w[1], w[2]),
+                     {number_arg(w[3], "TX"), number_arg(w[4], "TY"), number_arg(w[5], "TQ")}};
+          if (sgn(q.t[0]) == 0 && sgn(q.t[1]) == 0 && sgn(q.t[2]) == 0)
+            throw UsageError("TX TY TQ: the commanded direction is zero; give a nonzero one");
+          return q;
+        },
+        [](Engine& engine, const Command3& q) { return answer(engine, q); });
+  }
+
+ private:
+  static nlohmann::json answer(Engine& engine, const Command3& q) {
+    const ContactModel& model = engine.model();
+    check_in_window(model, q.c.phi, "PHI");
+    const Topology& topo = engine.topology();
+    const ConfigurationLocation loc = locate(model, topo, q.c.x, q.c.y, q.c.phi);
+    if (loc.state < 0)
+      throw UsageError(
+          "X Y PHI: the configuration is not in contact (locate: " +
+          std::string(loc.classification.kind == ConfigClass::Free ? "free" : "in the obstacle") +
+          "); give one in a contact state");
+    const OperatorModel& ops = engine.operators();
+    const fineplan::Outcomes o = ops.outcomes(loc.state, q.t, Phase::Two);
+    nlohmann::json list = nlohmann::json::array();
+    if (o.self) list.push_back("self");
+    if (o.free) list.push_back("free");
+    for (int id : o.states)
+      list.push_back(
+          {{"state", id},
+           {"contacts",
+            contacts_json(model, topo.states.states[static_cast<std::size_t>(id)].contacts)}});
+    return {{"state",
+             {{"id", loc.state},
+              {"contacts",
+               contacts_json(model,
+                             topo.states.states[static_cast<std::size_t>(loc.state)].contacts)}}},
+            {"outcomes", std::move(list)}};
+  }
+
+  TaskArg task_;
+  ConfigArg config_;
+  std::string tx_, ty_, tq_;
+  BatchArg batch_;
+  TimeoutArg timeout_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> make_outcomes() {
+  return std::make_unique<Outcomes>();
+}
+
+}  // namespace fineplan::cli

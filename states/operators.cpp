@@ -1,0 +1,343 @@
+#include "states/operators.h"
+
+#include <algorithm>
+#include <cstddef>
+
+#include "kernel/certified.h"
+#include "uncertainty/swept_arc.h"
+
+namespace fineplan {
+namespace {
+
+// The counter-clockwise extent from a to b is at most 2 atan(step).
+bool within(const Turn& a, const Turn& b, const Rational& step) {
+  Rational u = b.u * a.w - b.w * a.u, w = b.w * a.w + b.u * a.u;
+  if (sgn(w) < 0) {
+    u = -u;
+    w = -w;
+  }
+  return sgn(w) > 0 && sgn(u) >= 0 && u <= step * w;
+}
+
+Rational norm2(const Vec3& v) {
+  return dot3(v, v);
+}
+
+// sum p_i^2 e_i^2: |P e|^2.
+Rational p_norm2(const VelocityUncertainty& p, const Vec3& e) {
+  return p.p_x * p.p_x * e[0] * e[0] + p.p_y * p.p_y * e[1] * e[1] + p.p_q * p.p_q * e[2] * e[2];
+}
+
+// Some generator e of `cone` has <t, e> > 0 (phase 1), or <t, e> + |t| |P e|
+// > 0 (phase 2: some velocity of E(t) has a positive component along e).
+bool some_positive(const Cone& cone, const Vec3& t, Phase phase, const VelocityUncertainty& p) {
+  const Rational tt = norm2(t);
+  return std::any_of(cone.generators().begin(), cone.generators().end(), [&](const Vec3& e) {
+    const Rational a = dot3(t, e);
+    if (phase == Phase::One) return sgn(a) > 0;
+    return sign_plus_sqrt(a, Rational(1), tt * p_norm2(p, e)) > 0;
+  });
+}
+
+Vec3 scaled(const Rational& k, const Vec3& v) {
+  return {k * v[0], k * v[1], k * v[2]};
+}
+
+Rational det3(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return dot3(a, cross3(b, c));
+}
+
+// The sign s of det[a, b, c] over every choice of generators, when it is one
+// (zeros allowed): +1 or -1; 0 when every determinant is 0; nullopt when both
+// signs occur.
+std::optional<int> certified_sign(const Cone& a, const Cone& b, const Cone& c) {
+  bool pos = false, neg = false;
+  for (const Vec3& x : a.generators())
+    for (const Vec3& y : b.generators())
+      for (const Vec3& z : c.generators()) {
+        const int sg = sgn(det3(x, y, z));
+        pos = pos || sg > 0;
+        neg = neg || sg < 0;
+        if (pos && neg) return std::nullopt;
+      }
+  return pos ? 1 : (neg ? -1 : 0);
+}
+
+// Group A generators on one sub-piece of the upper state (S18); nullopt: every
+// direction (degenerate). `kept` and `made` are indices into the upper
+// state's contacts.
+std::optional<std::vector<Vec3>> transition_generators(const OperatorPiece& piece,
+                                                       const std::vector<std::size_t>& kept,
+                                                       const std::vector<std::size_t>& made,
+                                                       bool approach) {
+  for (std::size_t i : kept)
+    if (!piece.normals[i]) return std::nullopt;
+  for (std::size_t i : made)
+    if (!piece.normals[i]) return std::nullopt;
+  auto cone = [&](std::size_t i) -> const Cone& { return *piece.normals[i]; };
+  std::vector<Vec3> out;
+  // One new contact h kept apart or approached along T (the formulas of the
+  // header); false when the sign is not certified.
+  auto single = [&](std::size_t h, bool a) {
+    if (kept.size() == 1) {
+      // n_k x (n_k x n_h) = sum_i sum_j l_i l_j g_i x (g_j x n_h): the terms
+      // (i, j) and (j, i) share the weight l_i l_j, so their sum generates.
+      const std::vector<Vec3>& gk = cone(kept[0]).generators();
+      for (std::size_t i = 0; i < gk.size(); ++i)
+        for (std::size_t j = i; j < gk.size(); ++j)
+          for (const Vec3& gl : cone(h).generators()) {
+            Vec3 e = cross3(gk[i], cross3(gk[j], gl));
+            if (j != i) {
+              const Vec3 f = cross3(gk[j], cross3(gk[i], gl));
+              for (std::size_t c = 0; c < 3; ++c) e[c] += f[c];
+            }
+            out.push_back(a ? e : negate3(e));
+          }
+      return true;
+    }
+    const Cone &k1 = cone(kept[0]), &k2 = cone(kept[1]);
+    const auto s = certified_sign(cone(h), k1, k2);
+    if (!s) return false;
+    if (*s == 0) return true;  // P_T n_h = 0 everywhere: no motion reaches h
+    const Rational sign(a ? -*s : *s);
+    for (const Vec3& gi : k1.generators())
+      for (const Vec3& gj : k2.generators()) out.push_back(scaled(sign, cross3(gi, gj)));
+    return true;
+  };
+  if (kept.empty() || kept.size() > 2) return std::nullopt;
+  if (approach) {
+    for (std::size_t h : made)
+      if (!single(h, true)) return std::nullopt;
+    return out;
+  }
+  if (made.size() == 1) {
+    if (!single(made[0], false)) return std::nullopt;
+    return out;
+  }
+  if (made.size() == 2 && kept.size() == 1) {
+    const Cone &nk = cone(kept[0]), &h2 = cone(made[0]), &h3 = cone(made[1]);
+    const auto s = certified_sign(nk, h2, h3);
+    if (!s || *s == 0) return std::nullopt;
+    const Rational sign(*s);
+    for (const Vec3& gi : nk.generators()) {
+      for (const Vec3& g : h2.generators()) out.push_back(scaled(sign, cross3(gi, g)));
+      for (const Vec3& g : h3.generators()) out.push_back(scaled(-sign, cross3(gi, g)));
+    }
+    return out;
+  }
+  return std::nullopt;
+}
+
+bool is_subset(const std::vector<int>& a, const std::vector<int>& b) {
+  std::vector<int> x = a, y = b;
+  std::sort(x.begin(), x.end());
+  std::sort(y.begin(), y.end());
+  return x.size() < y.size() && std::includes(y.begin(), y.end(), x.begin(), x.end());
+}
+
+bool pieces_meet(const StateOperators& a, const OperatorPiece& p) {
+  return std::any_of(a.pieces.begin(), a.pieces.end(),
+                     [&](const OperatorPiece& q) { return ranges_overlap(q.range, p.range); });
+}
+
+}  // namespace
+
+bool some_velocity_balanced(const Cone& k, const Vec3& t, const VelocityUncertainty& p) {
+  const Vec3 s = negate3(t);
+  if (k.contains(s)) return true;
+  const Rational tt = norm2(t);
+  const Vec3 p2{p.p_x * p.p_x, p.p_y * p.p_y, p.p_q * p.p_q};
+  if (sgn(p2[0]) == 0 || sgn(p2[1]) == 0 || sgn(p2[2]) == 0) {
+    return std::none_of(k.normals().begin(), k.normals().end(), [&](const Vec3& a) {
+      return sign_plus_sqrt(dot3(a, t), Rational(-1), tt * p_norm2(p, a)) > 0;
+    });
+  }
+  auto m_dot = [&](const Vec3& a, const Vec3& b) -> Rational {
+    return a[0] * b[0] / p2[0] + a[1] * b[1] / p2[1] + a[2] * b[2] / p2[2];
+  };
+  auto minv_dot = [&](const Vec3& a, const Vec3& b) -> Rational {
+    return a[0] * b[0] * p2[0] + a[1] * b[1] * p2[1] + a[2] * b[2] * p2[2];
+  };
+  const Rational ss = m_dot(s, s);
+  if (ss <= tt) return true;  // the apex
+  for (const Vec3& g : k.generators()) {
+    const Rational gs = m_dot(g, s);
+    if (sgn(gs) <= 0) continue;
+    if (ss - gs * gs / m_dot(g, g) <= tt) return true;
+  }
+  for (const Vec3& a : k.normals()) {
+    const Rational as = dot3(a, s), aa = minv_dot(a, a);
+    const Rational value = as * as / aa;
+    if (value > tt) continue;
+    const Rational k_step = as / aa;
+    const Vec3 w{s[0] - k_step * a[0] * p2[0], s[1] - k_step * a[1] * p2[1],
+                 s[2] - k_step * a[2] * p2[2]};
+    if (k.contains(w)) return true;
+  }
+  return false;
+}
+
+std::vector<TurnRange> split_range(const TurnRange& range, const Rational& step) {
+  // Rotations of short t: the ends moved outward, the cuts back, by at most
+  // 2e-6 rad, so that the rotated vectors keep small numbers.
+  const Rational delta(1, 1000000);
+  auto shorter = [&](const Turn& t, bool lower) {
+    if (sgn(t.w) == 0) return Turn{Rational(1), Rational(0)};
+    const Rational x = t.u / t.w;
+    return Turn::from_t(lower ? simplest_rational(x - delta, x) : simplest_rational(x, x + delta));
+  };
+  const Turn from = range.whole ? Turn{} : shorter(range.from, true);
+  const Turn to = range.whole ? Turn{} : shorter(range.to, false);
+  std::vector<TurnRange> out;
+  Turn cur = from;
+  bool first = range.whole;  // the whole circle: from the identity back to it
+  while (first || !within(cur, to, step)) {
+    first = false;
+    const Turn next = shorter(cur.turned(step), true);
+    out.push_back({cur, next, false});
+    cur = next;
+  }
+  out.push_back({cur, to, false});
+  return out;
+}
+
+OperatorModel::OperatorModel(const ContactModel& model, const Topology& topo, const Envelopes& cur)
+    : model_(model),
+      topo_(topo),
+      cur_(cur),
+      velocity_(velocity_uncertainty(model.task())),
+      reaction_(reaction_uncertainty(model.task())),
+      built_(topo.states.states.size()),
+      joined_(topo.states.states.size(), 0) {}
+
+int OperatorModel::size() const {
+  return static_cast<int>(built_.size());
+}
+
+StateOperators& OperatorModel::pieces_of(int id) const {
+  std::optional<StateOperators>& slot = built_[static_cast<std::size_t>(id)];
+  if (slot) return *slot;
+  const Task& task = model_.task();
+  const PrimaryState& s = topo_.states.states[static_cast<std::size_t>(id)];
+  StateOperators so;
+  so.state = s.id;
+  so.contacts = s.contacts;
+  for (const StatePiece& p : realization_pieces(topo_, cur_, s.id)) {
+    for (const TurnRange& sub : split_range(p.range, Rational(1, 8))) {
+      OperatorPiece op;
+      op.range = sub;
+      std::vector<Vec3> all;
+      bool whole = false;
+      for (int h : s.contacts) {
+        auto f =
+            world_contact_reaction(model_, reaction_, s.contacts, h, sub, task.friction, task.rho);
+        if (f)
+          all.insert(all.end(), f->begin(), f->end());
+        else
+          whole = true;
+        auto n =
+            world_contact_reaction(model_, reaction_, s.contacts, h, sub, Rational(0), task.rho);
+        op.normals.push_back(n ? std::optional<Cone>(Cone::from_generators(*n)) : std::nullopt);
+      }
+      op.reaction = whole ? Cone::whole_space() : Cone::from_generators(all);
+      so.pieces.push_back(std::move(op));
+    }
+  }
+  stats_.pieces += static_cast<long>(so.pieces.size());
+  slot = std::move(so);
+  return *slot;
+}
+
+// Group A of `lower` and `upper` (nested contact sets) in one direction, on
+// the upper state's sub-pieces that meet the lower state's.
+std::optional<Transition> OperatorModel::transition(int lower_id, int upper_id,
+                                                    bool approach) const {
+  const StateOperators& lower = pieces_of(lower_id);
+  const StateOperators& upper = pieces_of(upper_id);
+  const auto& nb = topo_.states.graph.neighbours(upper.state);
+  const bool joined = std::find(nb.begin(), nb.end(), lower.state) != nb.end();
+  std::vector<std::size_t> kept, made;
+  for (std::size_t i = 0; i < upper.contacts.size(); ++i) {
+    const bool in_lower = std::find(lower.contacts.begin(), lower.contacts.end(),
+                                    upper.contacts[i]) != lower.contacts.end();
+    (in_lower ? kept : made).push_back(i);
+  }
+  Transition tr;
+  tr.to = approach ? upper.state : lower.state;
+  tr.approach = approach;
+  std::vector<Vec3> gens;
+  bool met = false;
+  for (const OperatorPiece& piece : upper.pieces) {
+    if (!pieces_meet(lower, piece)) continue;
+    met = true;
+    auto g = transition_generators(piece, kept, made, approach);
+    if (!g) {
+      tr.whole = tr.degenerate = true;
+      break;
+    }
+    const Cone sub = Cone::from_generators(*g);
+    gens.insert(gens.end(), sub.generators().begin(), sub.generators().end());
+  }
+  if (!met && !joined) return std::nullopt;
+  if (!met) tr.whole = true;  // G-Nom joins them where no piece shows it
+  if (!tr.whole) tr.generators = Cone::from_generators(gens);
+  if (!tr.whole && tr.generators.is_zero()) return std::nullopt;
+  return tr;
+}
+
+const StateOperators& OperatorModel::state(int id) const {
+  StateOperators& so = pieces_of(id);
+  if (joined_[static_cast<std::size_t>(id)]) return so;
+  std::vector<Transition> list;
+  for (const PrimaryState& other : topo_.states.states) {
+    std::optional<Transition> tr;
+    if (is_subset(so.contacts, other.contacts)) tr = transition(id, other.id, true);
+    if (is_subset(other.contacts, so.contacts)) tr = transition(other.id, id, false);
+    if (!tr) continue;
+    ++stats_.transitions;
+    if (tr->degenerate) ++stats_.degenerate;
+    list.push_back(std::move(*tr));
+  }
+  // `so` stays valid: built_ has a slot per state from the start.
+  so.transitions = std::move(list);
+  joined_[static_cast<std::size_t>(id)] = 1;
+  return so;
+}
+
+const OperatorModel::Stats& OperatorModel::stats() const {
+  for (int id = 0; id < size(); ++id) state(id);
+  return stats_;
+}
+
+bool OperatorModel::stays(int id, const Vec3& t, Phase phase) const {
+  const StateOperators& so = pieces_of(id);
+  return std::any_of(so.pieces.begin(), so.pieces.end(), [&](const OperatorPiece& p) {
+    if (phase == Phase::One) return p.reaction.contains(negate3(t));
+    return some_velocity_balanced(p.reaction, t, velocity_);
+  });
+}
+
+bool OperatorModel::frees(int id, const Vec3& t, Phase phase) const {
+  const StateOperators& so = pieces_of(id);
+  return std::any_of(so.pieces.begin(), so.pieces.end(), [&](const OperatorPiece& p) {
+    return std::all_of(p.normals.begin(), p.normals.end(), [&](const std::optional<Cone>& n) {
+      return !n || some_positive(*n, t, phase, velocity_);
+    });
+  });
+}
+
+bool OperatorModel::moves(const Transition& tr, const Vec3& t, Phase phase) const {
+  return tr.whole || some_positive(tr.generators, t, phase, velocity_);
+}
+
+Outcomes OperatorModel::outcomes(int id, const Vec3& t, Phase phase) const {
+  Outcomes out;
+  out.self = stays(id, t, phase);
+  out.free = frees(id, t, phase);
+  for (const Transition& tr : state(id).transitions)
+    if (moves(tr, t, phase) && (out.states.empty() || out.states.back() != tr.to))
+      out.states.push_back(tr.to);
+  return out;
+}
+
+}  // namespace fineplan

@@ -1,0 +1,149 @@
+// The operator sets of the states (thesis Def 5.10, 5.6; STATES.md S17-S21):
+// which commanded directions t = (t_x, t_y, t_q) of C3 (world frame, q = rho
+// phi) can move the task from a state to a contiguous one (group A,
+// TS(E; E')), keep it in the state in static equilibrium (group B, TS(E; E))
+// or make it lose contact (group C, TS(E; empty)); phase 1 without velocity
+// uncertainty, phase 2 with it (every velocity of the ellipsoid E(t) of 4.50).
+//
+// Every set is a certified superset (STATES.md D1): a direction outside it
+// cannot have that outcome in any world the tolerances allow. The sets are
+// held per sub-piece of each state's realization pieces (states/reaction.h:
+// the real orientations where the state can be realized under deviation),
+// each sub-piece at most 2 atan(1/8) (about 14.25 degrees) wide, as
+// world-frame cones (reaction.h's world_contact_reaction: the lever turned
+// along arcs held by their hull triangles, the arc-hull lemma):
+// N_h: the world-frame cone of contact h's C-surface normals under deviation
+// (mu = 0); DGr^W: the world-frame cone of the state's reaction forces (with
+// friction).
+//
+// Group B (5.4, S19): t in TS1(E; E) iff -t in DGr^W on some sub-piece: the
+// damping controller applies a force proportional to t (STATES.md D7), which
+// the contacts balance. Phase 2 (S21): some V of E(t) has -V in DGr^W, decided
+// exactly by the nearest point of -DGr^W to t in the metric of E(t) (the
+// nearest point lies in the relative interior of a face of the cone, where it
+// is the projection onto the face's span: the apex, the lines of the extreme
+// rays, the planes of the facets and the whole space are the candidates).
+//
+// Group C (5.5, S20, A19): t in TS1(E; empty) iff on some sub-piece, for
+// every contact h, some n in N_h has <t, n> > 0 (each contact can separate).
+// Phase 2, decoupled by contact (outer): for every h some generator e of N_h
+// has <t, e> + |t| |P e| > 0, P = diag(p_x, p_y, p_q): the support of E(t).
+//
+// Group A (5.3, S18, A18): the frictionless damped motion, t projected on
+// the tangent space T of the kept contacts K, approaches the new contacts B
+// (case a, the lower state to the upper one: <P_T t, n_h> < 0) or leaves them
+// (case b, upper to lower: <P_T t, n_h> > 0), for normals n of the upper
+// state's contacts on a sub-piece of its realization. The conditions are
+// multilinear in the normals with nonnegative weights, so the products of the
+// cones' generators are outer generators:
+//   |K| = 1, B = {h}: |n_k|^2 <P_T t, n_h> = -<t, n_k x (n_k x n_h)>;
+//     a: g_i x (g_j x g'_l), b: the negation;
+//   |K| = 2, B = {h}: P_T t = <t, d> d / |d|^2, d = n_k1 x n_k2, and
+//     <d, n_h> = det[n_h, n_k1, n_k2] =: s, certified constant over the
+//     generator triples (else both signs): a: -s (g_i x g'_j), b: +s;
+//   |K| = 1, |B| = 2: a: the union of the two single-contact sets; b: the
+//     tangents of the two C-edges leaving the vertex, s (g_i x g^h2_l) and
+//     -s (g_i x g^h3_l), s = sign det[n_k, n_h2, n_h3];
+//   anything else (redundant contacts: the orders are not |K| and |K| + |B|,
+//     or larger sets): every direction (outer), counted as degenerate.
+// t in TS1(E; E') iff some generator e has <t, e> > 0; in TS2 iff
+// <t, e> + |t| |P e| > 0 for some e (exact: sign of a + sqrt(b)).
+//
+// The contiguous pairs are the pairs of primary states whose contact sets are
+// nested (STATES.md D8) and whose realization pieces meet in orientation
+// (possible contiguity under deviation, outer), or that G-Nom joins.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "cspace/topology.h"
+#include "states/cone.h"
+#include "states/reaction.h"
+#include "uncertainty/envelope.h"
+#include "uncertainty/velocity.h"
+
+namespace fineplan {
+
+// The sub-ranges of at most 2 atan(step) of a range (all of it when whole).
+std::vector<TurnRange> split_range(const TurnRange& range, const Rational& step);
+
+// Does some velocity V of the ellipsoid E(t) = {V : sum (V_i - t_i)^2 / p_i^2
+// <= |t|^2} (4.50) have -V in `reaction` (group B, phase 2)? Exact: the
+// nearest point of the cone to -t in the metric diag(1 / p_i^2) among the
+// candidates above. Where some p_i is 0 the metric degenerates; then only the
+// facets of the cone separate (a . V > 0 on all of E(t) for an inward normal
+// a): an outer answer.
+bool some_velocity_balanced(const Cone& reaction, const Vec3& t, const VelocityUncertainty& p);
+
+struct OperatorPiece {
+  TurnRange range;  // real gripper orientations
+  Cone reaction;    // DGr^W (friction mu), world frame
+  // N_h^W of every contact of the state (in the state's contact order);
+  // nullopt: the normal bound does not exist (every direction).
+  std::vector<std::optional<Cone>> normals;
+};
+
+struct Transition {
+  int to = -1;
+  bool approach = false;  // case a (to is the upper state) or b
+  // t in TS1 iff <t, e> > 0 for a generator e; every direction when `whole`.
+  Cone generators;
+  bool whole = false;
+  bool degenerate = false;  // `whole` because of redundant contacts or an unsure sign
+};
+
+struct StateOperators {
+  int state = -1;
+  std::vector<int> contacts;
+  std::vector<OperatorPiece> pieces;
+  std::vector<Transition> transitions;  // by target state id
+};
+
+enum class Phase { One, Two };
+
+struct Outcomes {
+  bool self = false;        // t in TS(E; E)
+  bool free = false;        // t in TS(E; empty)
+  std::vector<int> states;  // t in TS(E; E'), ascending
+};
+
+// Built lazily: a state's sub-pieces on first use, its transitions (which
+// need its contiguous states' sub-pieces) when asked for. `model`, `topo` and
+// `cur` must outlive it. Not thread-safe.
+class OperatorModel {
+ public:
+  OperatorModel(const ContactModel& model, const Topology& topo, const Envelopes& cur);
+
+  int size() const;  // the number of primary states
+  // The state's sub-pieces and transitions (by target id).
+  const StateOperators& state(int id) const;
+  const VelocityUncertainty& velocity() const { return velocity_; }
+
+  // Membership, exact (t != 0).
+  bool stays(int id, const Vec3& t, Phase phase) const;
+  bool frees(int id, const Vec3& t, Phase phase) const;
+  bool moves(const Transition& tr, const Vec3& t, Phase phase) const;
+  Outcomes outcomes(int id, const Vec3& t, Phase phase) const;
+
+  struct Stats {
+    long pieces = 0, transitions = 0, degenerate = 0;
+  };
+  // Builds every state first.
+  const Stats& stats() const;
+
+ private:
+  StateOperators& pieces_of(int id) const;
+  std::optional<Transition> transition(int lower, int upper, bool approach) const;
+
+  const ContactModel& model_;
+  const Topology& topo_;
+  const Envelopes& cur_;
+  VelocityUncertainty velocity_;
+  ReactionUncertainty reaction_;
+  mutable std::vector<std::optional<StateOperators>> built_;
+  mutable std::vector<char> joined_;
+  mutable Stats stats_;
+};
+
+}  // namespace fineplan
