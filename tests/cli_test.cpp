@@ -529,6 +529,57 @@ TEST(Cli, JsonNamingADirectoryIsRefusedAndLeavesNoTemporary) {
   fs::remove_all(d);
 }
 
+TEST(Cli, StatesDrawsDrDcDgrAndDg) {
+  fs::path d = temp_dir();
+  Outcome r = run("fineplan", "states default --json " + (d / "s.json").string() + " --svg " +
+                                  (d / "svg").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("pictures in"), std::string::npos) << r.out;
+  std::ifstream f(d / "s.json");
+  auto j = nlohmann::json::parse(f);
+  const std::set<std::string> names = names_in(d / "svg");
+  // One DR/DC picture per dimension of the states drawn, DGr and DG of every
+  // state with a realization piece that is a cell.
+  std::set<int> dims;
+  std::size_t drawn = 0;
+  for (const auto& s : j["states"]) {
+    bool cell = false;
+    for (const auto& p : s["realization_pieces"]) cell = cell || p.contains("cell");
+    if (!cell) continue;
+    ++drawn;
+    dims.insert(s["dim"].get<int>());
+    char dgr[32], dg[32];
+    std::snprintf(dgr, sizeof dgr, "dgr_s%03d.svg", s["id"].get<int>());
+    std::snprintf(dg, sizeof dg, "dg_s%03d.svg", s["id"].get<int>());
+    EXPECT_TRUE(names.count(dgr)) << dgr;
+    EXPECT_TRUE(names.count(dg)) << dg;
+  }
+  EXPECT_EQ(dims, (std::set<int>{0, 1, 2}));
+  std::size_t dr_dc = 0;
+  for (const std::string& name : names) dr_dc += name.rfind("dr_dc_s", 0) == 0;
+  EXPECT_EQ(dr_dc, dims.size());
+  EXPECT_EQ(names.size(), dr_dc + 2 * drawn);
+  for (const std::string& name : names) {
+    const std::string text = read_text(d / "svg" / name);
+    EXPECT_EQ(text.rfind("<svg xmlns=", 0), 0u) << name;
+    EXPECT_NE(text.find("</svg>"), std::string::npos) << name;
+    EXPECT_GT(text.size(), 1000u) << name;
+  }
+  // A --svg path in a missing folder: exit 2 and nothing written.
+  Outcome bad = run("fineplan", "states default --json " + (d / "t.json").string() + " --svg " +
+                                    (d / "missing" / "svg").string());
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_FALSE(fs::exists(d / "t.json"));
+  EXPECT_FALSE(fs::exists(d / "missing"));
+  // --svg naming a file: refused too.
+  write(d / "afile", "keep");
+  Outcome file = run("fineplan", "states default --svg " + (d / "afile").string());
+  EXPECT_EQ(file.status, 2) << file.out;
+  EXPECT_EQ(read_text(d / "afile"), "keep");
+  EXPECT_TRUE(temporaries_in(d).empty());
+  fs::remove_all(d);
+}
+
 TEST(Cli, AnOutputInAMissingFolderIsRefusedBeforeAnyIsWritten) {
   fs::path d = temp_dir();
   Outcome r = run("fineplan", "slice default 0 --svg " + (d / "ok.svg").string() + " --json " +

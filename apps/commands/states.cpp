@@ -1,11 +1,13 @@
-// fineplan states TASK [--json F]: the states of the task (thesis chapter 5):
+// fineplan states TASK [--json F] [--svg DIR]: the states of the task (thesis chapter 5):
 // every primary state with its contact set, order, kind and orientation
 // pieces, per piece its nominal reaction directions DGr_n (5.3.2) as an exact
 // cone in the gripper frame, and per piece of its realization under deviation
-// the reaction cone DGr (5.4.2) and the force domain DGr ⊕ Ug(0) of DG (5.5.2).
+// the reaction cone DGr (5.4.2) and the force domain DGr ⊕ Ug(0) of DG (5.5.2);
+// --svg draws DR and DC, DGr in the dual plane and DG (io/states_svg.h).
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -15,11 +17,22 @@
 #include "apps/cli/output.h"
 #include "cspace/topology.h"
 #include "io/states_output.h"
+#include "io/states_svg.h"
 #include "states/observation.h"
 #include "states/reaction.h"
 
 namespace fineplan::cli {
 namespace {
+
+// The pictures are drawn in double precision: every coordinate must fit.
+bool drawable(const ContactModel& model) {
+  auto fits = [](const Rational& v) { return std::fabs(v.get_d()) < 1e150; };
+  bool ok = fits(model.task().rho);
+  for (const Point2& b : model.task().moving.vertices) ok = ok && fits(b.x) && fits(b.y);
+  for (const StaticObject& o : model.task().statics)
+    for (const Point2& v : o.vertices) ok = ok && fits(v.x) && fits(v.y);
+  return ok;
+}
 
 class States final : public Command {
  public:
@@ -31,13 +44,14 @@ class States final : public Command {
   void declare(CLI::App& sub) override {
     task_.declare(sub);
     sub.add_option("--json", json_, "write the JSON here instead of standard output");
+    sub.add_option("--svg", svg_dir_, "draw DR and DC, DGr in the dual plane and DG here");
     timeout_.declare(sub);
   }
   int run() override;
 
  private:
   TaskArg task_;
-  std::string json_;
+  std::string json_, svg_dir_;
   TimeoutArg timeout_;
 };
 
@@ -45,8 +59,13 @@ int States::run() {
   timeout_.arm();
   OutputPlan out;
   out.file(json_, "--json");
+  out.directory(svg_dir_, "--svg");
   ContactModel model = load_model(task_.path);
   warn_without_rho(model);
+  if (!svg_dir_.empty() && !drawable(model))
+    throw UsageError(
+        "--svg draws in double precision and the task has coordinates beyond 1e150; leave out "
+        "--svg, or draw a scaled copy of the task");
   const auto t0 = std::chrono::steady_clock::now();
   Topology topo;
   {
@@ -62,6 +81,12 @@ int States::run() {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   set_activity("writing the outputs of " + task_.path);
   const std::string json = states_json(model, topo, reactions, observable).dump(1) + "\n";
+  std::vector<std::pair<std::string, std::string>> pictures;
+  if (!svg_dir_.empty()) {
+    set_activity("drawing the pictures of " + task_.path);
+    pictures = states_pictures(observable, reactions);
+    out.put_into(svg_dir_, pictures);
+  }
   if (!json_.empty()) out.put(json_, json);
   out.commit();
   std::ostream& human = json_.empty() ? std::cerr : std::cout;
@@ -70,7 +95,11 @@ int States::run() {
   char line[96];
   std::snprintf(line, sizeof line, "time: %.2f s\n", seconds);
   human << line;
-  if (!json_.empty()) human << "wrote: " << json_ << "\n";
+  std::string wrote = json_;
+  if (!svg_dir_.empty())
+    wrote += (wrote.empty() ? "" : ", ") + std::to_string(pictures.size()) + " pictures in " +
+             svg_dir_ + "/";
+  if (!wrote.empty()) human << "wrote: " << wrote << "\n";
   return 0;
 }
 
