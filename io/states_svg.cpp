@@ -123,11 +123,11 @@ void axes(SvgCanvas& svg, double x0, double y0, double x1, double y1, const std:
   };
   for (double x = std::ceil(x0 / sx) * sx; x <= x1; x += sx) {
     svg.line(x, y0, x, y1, light);
-    svg.label(x, y0, -8, -4, tick(x, sx), 10, "fill:#555555");
+    if (x - x0 > 0.25 * sx) svg.label(x, y0, -8, -4, tick(x, sx), 10, "fill:#555555");
   }
   for (double y = std::ceil(y0 / sy) * sy; y <= y1; y += sy) {
     svg.line(x0, y, x1, y, light);
-    svg.label(x0, y, 3, -3, tick(y, sy), 10, "fill:#555555");
+    if (y - y0 > 0.25 * sy) svg.label(x0, y, 3, -3, tick(y, sy), 10, "fill:#555555");
   }
   const std::string axis = "stroke:#444444;stroke-width:1";
   if (y0 <= 0 && 0 <= y1) svg.line(x0, 0, x1, 0, axis);
@@ -285,7 +285,9 @@ struct DrDcCandidate {
   std::size_t piece = 0;
   int cell = -1;
   Orientation phi;
-  double distance = 0;  // degrees from the goal's orientation
+  double distance = 0;   // degrees from the goal's orientation
+  bool nominal = false;  // the state has elements in the slice at phi
+  bool sample = false;   // phi is the cell's sample (not an end of its range)
 };
 
 std::string dr_dc_picture(const StateModel& m, const PrimaryState& s, const DrDcCandidate& at,
@@ -408,8 +410,15 @@ void dr_dc_pictures(const StateModel& m, std::vector<std::pair<std::string, std:
         std::vector<Orientation> phis{topo.sweep.cells[static_cast<std::size_t>(p.cell)].sample};
         for (const Turn& t : {p.range.from, p.range.to})
           if (!p.range.whole && sgn(t.w) != 0) phis.push_back(Orientation::from_t(t.u / t.w));
-        for (const Orientation& phi : phis)
-          candidates.push_back({s.id, k, p.cell, phi, std::fabs(degrees(phi) - goal)});
+        for (const Orientation& phi : phis) {
+          const DrawnSlice ds = slice_at(topo, p.cell, phi);
+          bool own = false;
+          if (ds.slice)
+            for (const std::vector<int>* states : {ds.edge_state, ds.vertex_state})
+              own = own || std::find(states->begin(), states->end(), s.id) != states->end();
+          candidates.push_back(
+              {s.id, k, p.cell, phi, std::fabs(degrees(phi) - goal), own, &phi == &phis.front()});
+        }
       }
     }
     std::stable_sort(
@@ -417,6 +426,8 @@ void dr_dc_pictures(const StateModel& m, std::vector<std::pair<std::string, std:
           const auto na = topo.states.states[static_cast<std::size_t>(a.state)].contacts.size(),
                      nb = topo.states.states[static_cast<std::size_t>(b.state)].contacts.size();
           if ((a.state == goal_state) != (b.state == goal_state)) return a.state == goal_state;
+          if (a.nominal != b.nominal) return a.nominal;
+          if (a.sample != b.sample) return a.sample;  // a generic slice first
           if (std::fabs(a.distance - b.distance) > 1e-9) return a.distance < b.distance;
           return na < nb;
         });
@@ -524,7 +535,7 @@ std::string dgr_picture(const StateModel& m, const PrimaryState& s, const Shown&
   const ObservableState& os = m.states()[static_cast<std::size_t>(s.id)];
   const Cone& dgr = os.reaction[sh.piece].cone;
   draw_dual(svg, dgr, rho, D, kDc, 0.25, 1.5, "DGr");
-  if (sh.nominal) draw_dual(svg, *sh.nominal, rho, D, kDr, 0.45, 2.5, "DGr_n");
+  if (sh.nominal) draw_dual(svg, *sh.nominal, rho, D, kDr, 0.3, 2.5, "DGr_n");
   svg.subtitle(contacts_text(model, s));
   Legend legend;
   legend.note(piece_text(m, s, sh));
