@@ -530,12 +530,15 @@ std::string dgr_picture(const StateModel& m, const PrimaryState& s, const Shown&
     std::string name = std::to_string(i);
     name.insert(0, 1, 'b');
     name += '*';
-    svg.label(px, py, 4, -4, name, 11, "fill:#777777");
+    // Labelled near the view's edge, where no other line crosses it.
+    double t = 0;
+    while (t < 1 && std::max(std::fabs(px + t * ux), std::fabs(py + t * uy)) < 0.85 * D) t += 0.005;
+    svg.label(px + t * ux, py + t * uy, 4, -4, name, 12, "fill:#555555");
   }
   const ObservableState& os = m.states()[static_cast<std::size_t>(s.id)];
   const Cone& dgr = os.reaction[sh.piece].cone;
-  draw_dual(svg, dgr, rho, D, kDc, 0.25, 1.5, "DGr");
-  if (sh.nominal) draw_dual(svg, *sh.nominal, rho, D, kDr, 0.3, 2.5, "DGr_n");
+  draw_dual(svg, dgr, rho, D, kDc, 0.18, 1.5, "DGr");
+  if (sh.nominal) draw_dual(svg, *sh.nominal, rho, D, kDr, 0.4, 2.5, "DGr_n");
   svg.subtitle(contacts_text(model, s));
   Legend legend;
   legend.note(piece_text(m, s, sh));
