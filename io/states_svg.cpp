@@ -127,7 +127,8 @@ void axes(SvgCanvas& svg, double x0, double y0, double x1, double y1, const std:
   }
   for (double y = std::ceil(y0 / sy) * sy; y <= y1; y += sy) {
     svg.line(x0, y, x1, y, light);
-    if (y - y0 > 0.25 * sy) svg.label(x0, y, 3, -3, tick(y, sy), 10, "fill:#555555");
+    if (y - y0 > 0.25 * sy && y1 - y > 0.1 * sy)
+      svg.label(x0, y, 3, -3, tick(y, sy), 10, "fill:#555555");
   }
   const std::string axis = "stroke:#444444;stroke-width:1";
   if (y0 <= 0 && 0 <= y1) svg.line(x0, 0, x1, 0, axis);
@@ -597,8 +598,9 @@ std::string dg_picture(const StateModel& m, const PrimaryState& s, const Shown& 
   for (int k = 0; k < 3; ++k) {
     const SvgPoints pts = domain_section(fd, cuts[k], F);
     if (pts.empty()) continue;
-    svg.polygon(pts, std::string("fill:") + colours[k] + ";fill-opacity:0.15;stroke:" + colours[k] +
-                         ";stroke-width:" + (k == 1 ? "2" : "1.5") +
+    svg.polygon(pts, (k == 1 ? std::string("fill:") + colours[k] + ";fill-opacity:0.2"
+                             : std::string("fill:none")) +
+                         ";stroke:" + colours[k] + ";stroke-width:" + (k == 1 ? "2" : "1.5") +
                          (k == 1 ? "" : ";stroke-dasharray:6,3"));
   }
   // DGr itself at f_tau = 0 (the cone's section there, before Ug(0)).

@@ -1,9 +1,10 @@
 // The pictures of `fineplan states --svg DIR` (thesis chapter 5 as drawn in
 // figs. 7.19-7.26), drawn in doubles from the exact data:
 //   dr_dc_sNNN.svg: the (x, y) slice of one state of each dimension (C-face,
-//     C-edge, C-vertex) at the sample orientation of one of its realization
-//     pieces: the static objects, the C-obstacle boundary of the slice with
-//     the state's own elements (its nominal realization there), DR (the
+//     C-edge, C-vertex; the goal's state first) at a rational orientation of
+//     one of its realization pieces (a cell's sample or an end of its range):
+//     the static objects, the C-obstacle boundary of the slice with the
+//     state's own elements (its nominal realization there), DR (the
 //     intersection over the contacts of CUr cut at phi, and its union over
 //     the piece's cell, dashed) and DC (the intersection of the CU cuts at
 //     phi); figs. 7.19-7.21, 7.23.
