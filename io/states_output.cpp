@@ -136,4 +136,74 @@ std::string states_table(const ContactModel& model, const Topology& topo,
   return out.str();
 }
 
+namespace {
+
+nlohmann::json config_witness_json(const std::optional<ConfigWitness>& w) {
+  if (!w) return nullptr;
+  return {{"x", coordinate_json(w->x)},
+          {"y", coordinate_json(w->y)},
+          {"orientation", orientation_json(w->phi)},
+          {"cell", w->cell}};
+}
+
+nlohmann::json force_witness_json(const std::optional<ForceWitness>& w) {
+  if (!w) return nullptr;
+  return vectors_json({w->g}).front();
+}
+
+}  // namespace
+
+nlohmann::json confusable_json(const Confusable& confusable) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ConfusablePair& p : confusable.pairs) {
+    nlohmann::json joint = nullptr;
+    if (p.joint_config && p.joint_force)
+      joint = {{"configuration", config_witness_json(p.joint_config)},
+               {"force", force_witness_json(p.joint_force)}};
+    out.push_back({{"states", {p.i, p.j}},
+                   {"config", p.config},
+                   {"force", p.force},
+                   {"joint", p.joint},
+                   {"config_witness", config_witness_json(p.config_witness)},
+                   {"force_witness", force_witness_json(p.force_witness)},
+                   {"joint_witness", std::move(joint)}});
+  }
+  return out;
+}
+
+std::string confusable_table(const ContactModel& model, const Topology& topo,
+                             const Confusable& confusable) {
+  std::ostringstream out;
+  const ConfusableStats& st = confusable.stats;
+  long config = 0, force = 0, joint = 0;
+  for (const ConfusablePair& p : confusable.pairs) {
+    config += p.config ? 1 : 0;
+    force += p.force ? 1 : 0;
+    joint += p.joint ? 1 : 0;
+  }
+  out << "confusable pairs (5.5.3, S16) of " << st.pairs << ": " << config << " config, " << force
+      << " force, " << joint << " joint; unwitnessed (outer answers): " << st.config_unwitnessed
+      << " config, " << st.joint_unwitnessed << " joint\n";
+  out << "  force tests " << st.piece_pairs << " (unbounded " << st.force_paths[0]
+      << ", float vertex " << st.force_paths[1] << ", duality bounds " << st.force_paths[2]
+      << ", enumeration " << st.force_paths[3] << "); cells " << st.cells << ", boxes meet "
+      << st.cells_after_bbox << ", nonempty " << st.cells_nonempty << "; " << st.regions
+      << " cell regions\n";
+  auto names = [&](int id) {
+    std::string s;
+    for (int h : topo.states.states[static_cast<std::size_t>(id)].contacts)
+      s += (s.empty() ? "" : " ") + model.contacts()[static_cast<std::size_t>(h)].name;
+    return s;
+  };
+  char line[512];
+  for (const ConfusablePair& p : confusable.pairs) {
+    std::snprintf(line, sizeof line, "  %4d %4d  %-6s %-5s %-5s  %s | %s\n", p.i, p.j,
+                  p.config ? (p.config_witness ? "config" : "conf?") : "-", p.force ? "force" : "-",
+                  p.joint ? (p.joint_config ? "joint" : "jnt?") : "-", names(p.i).c_str(),
+                  names(p.j).c_str());
+    out << line;
+  }
+  return out.str();
+}
+
 }  // namespace fineplan

@@ -10,6 +10,7 @@
 
 #include "cspace/topology.h"
 #include "states/cone.h"
+#include "states/confusable.h"
 #include "states/observation.h"
 #include "states/reaction.h"
 
@@ -33,5 +34,17 @@ nlohmann::json states_json(const ContactModel& model, const Topology& topo,
 std::string states_table(const ContactModel& model, const Topology& topo,
                          const std::vector<std::vector<ReactionPiece>>& reactions,
                          const StateModel& observable);
+
+// The confusable pairs (STATES.md S16), for the "confusable" key of the
+// states JSON: [{"states": [I, J], "config": B, "force": B, "joint": B,
+//   "config_witness": {"x", "y", "orientation", "cell"} | null,
+//   "force_witness": [P, Q, R] | null,
+//   "joint_witness": {"configuration": {...}, "force": [P, Q, R]} | null}],
+// only pairs with a flag set.
+nlohmann::json confusable_json(const Confusable& confusable);
+
+// A short block for the table: the counts and one line per confusable pair.
+std::string confusable_table(const ContactModel& model, const Topology& topo,
+                             const Confusable& confusable);
 
 }  // namespace fineplan

@@ -72,6 +72,9 @@ class StateModel {
   const Envelopes& cur() const { return cur_; }
   const std::vector<ObservableState>& states() const { return states_; }
   const ForceUncertainty& force_uncertainty() const { return force_; }
+  // tau_r >= tan(eps_phi_r / 2): the half-width of the window of real
+  // orientations [phi - tau_r, phi + tau_r] seen from an observed phi.
+  const Rational& observation_tau() const { return tau_r_; }
 
   // c_o in DC(E): every contact's CU holds the observed configuration. Exact.
   bool config_observable(int state, const Rational& x, const Rational& y,

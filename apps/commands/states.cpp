@@ -2,7 +2,8 @@
 // every primary state with its contact set, order, kind and orientation
 // pieces, per piece its nominal reaction directions DGr_n (5.3.2) as an exact
 // cone in the gripper frame, and per piece of its realization under deviation
-// the reaction cone DGr (5.4.2) and the force domain DGr ⊕ Ug(0) of DG (5.5.2).
+// the reaction cone DGr (5.4.2) and the force domain DGr ⊕ Ug(0) of DG (5.5.2);
+// then the confusable pairs of states (5.5.3, states/confusable.h).
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -15,6 +16,7 @@
 #include "apps/cli/output.h"
 #include "cspace/topology.h"
 #include "io/states_output.h"
+#include "states/confusable.h"
 #include "states/observation.h"
 #include "states/reaction.h"
 
@@ -58,17 +60,25 @@ int States::run() {
   const auto reactions = nominal_reactions(model, topo);
   set_activity("computing the envelopes and the reaction cones under deviation of " + task_.path);
   const StateModel observable(model, topo);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  set_activity("computing the confusable pairs of states of " + task_.path);
+  const auto t1 = std::chrono::steady_clock::now();
+  const Confusable confusable = confusable_states(observable);
+  const auto t2 = std::chrono::steady_clock::now();
+  const double seconds = std::chrono::duration<double>(t2 - t0).count();
+  const double pairs_seconds = std::chrono::duration<double>(t2 - t1).count();
   set_activity("writing the outputs of " + task_.path);
-  const std::string json = states_json(model, topo, reactions, observable).dump(1) + "\n";
+  nlohmann::json j = states_json(model, topo, reactions, observable);
+  j["confusable"] = confusable_json(confusable);
+  const std::string json = j.dump(1) + "\n";
   if (!json_.empty()) out.put(json_, json);
   out.commit();
   std::ostream& human = json_.empty() ? std::cerr : std::cout;
   if (json_.empty()) print_result(json);
   human << states_table(model, topo, reactions, observable);
+  human << confusable_table(model, topo, confusable);
   char line[96];
-  std::snprintf(line, sizeof line, "time: %.2f s\n", seconds);
+  std::snprintf(line, sizeof line, "time: %.2f s (confusable pairs %.2f s)\n", seconds,
+                pairs_seconds);
   human << line;
   if (!json_.empty()) human << "wrote: " << json_ << "\n";
   return 0;
