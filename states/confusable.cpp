@@ -152,10 +152,14 @@ std::vector<FloatEnd> float_ends(const std::vector<Plane>& planes) {
       for (int i = 0; i < 3; ++i) x0[i] = (f[p][3] * u[i] + f[q][3] * v[i]) / det;
       double lo = -HUGE_VAL, hi = HUGE_VAL;
       std::size_t rlo = m, rhi = m;
-      for (std::size_t r = 0; r < m; ++r) {
+      const double tiny = 1e-12 * std::sqrt(det);
+      bool parallel_out = false;
+      for (std::size_t r = 0; r < m && !parallel_out; ++r) {
         if (r == p || r == q) continue;
         const double c = dot(f[r].data(), d), e = f[r][3] - dot(f[r].data(), x0);
-        if (c > 0 && e / c < hi) {
+        if (std::fabs(c) <= tiny) {
+          parallel_out = e < -1e-12;  // the line misses the half-space
+        } else if (c > 0 && e / c < hi) {
           hi = e / c;
           rhi = r;
         } else if (c < 0 && e / c > lo) {
@@ -163,7 +167,7 @@ std::vector<FloatEnd> float_ends(const std::vector<Plane>& planes) {
           rlo = r;
         }
       }
-      if (rlo == m || rhi == m || lo > hi) continue;
+      if (parallel_out || rlo == m || rhi == m || lo > hi) continue;
       for (const auto& [s, r] : {std::pair{lo, rlo}, std::pair{hi, rhi}})
         out.push_back({{x0[0] + s * d[0], x0[1] + s * d[1], x0[2] + s * d[2]}, p, q, r});
     }
@@ -329,18 +333,37 @@ ForceOverlap overlap(const Task& task, const ForceDomain& a, const ForceDomain& 
         return out;
       }
     } else if (!ends.empty()) {
+      // At a vertex where more than three planes meet (the box's corners),
+      // c is in the cone of some three of the tight normals: each triple of
+      // the planes tight at the exact point is tried.
+      std::map<std::size_t, std::vector<std::size_t>> tight_at;
       auto bound = [&](const Vec3& c) -> std::optional<Rational> {
-        const FloatEnd* arg = nullptr;
+        std::size_t arg = 0;
         double top = -HUGE_VAL;
         const double cd[3] = {c[0].get_d(), c[1].get_d(), c[2].get_d()};
-        for (const FloatEnd& e : ends) {
-          const double val = cd[0] * e.x[0] + cd[1] * e.x[1] + cd[2] * e.x[2];
+        for (std::size_t n = 0; n < ends.size(); ++n) {
+          const double val = cd[0] * ends[n].x[0] + cd[1] * ends[n].x[1] + cd[2] * ends[n].x[2];
           if (val > top) {
             top = val;
-            arg = &e;
+            arg = n;
           }
         }
-        return dual_bound(planes[arg->p], planes[arg->q], planes[arg->r], c);
+        const FloatEnd& e = ends[arg];
+        if (auto h = dual_bound(planes[e.p], planes[e.q], planes[e.r], c)) return h;
+        auto it = tight_at.find(arg);
+        if (it == tight_at.end()) {
+          std::vector<std::size_t> tight;
+          if (const auto v = vertex_of(planes[e.p], planes[e.q], planes[e.r]))
+            for (std::size_t k = 0; k < planes.size(); ++k)
+              if (dot3(planes[k].a, *v) == planes[k].b) tight.push_back(k);
+          it = tight_at.emplace(arg, std::move(tight)).first;
+        }
+        const auto& t = it->second;
+        for (std::size_t x = 0; x < t.size(); ++x)
+          for (std::size_t y = x + 1; y < t.size(); ++y)
+            for (std::size_t z = y + 1; z < t.size(); ++z)
+              if (auto h = dual_bound(planes[t[x]], planes[t[y]], planes[t[z]], c)) return h;
+        return std::nullopt;
       };
       bool inside = true;
       for (const Vec3& c : {Vec3{0, 0, 1}, Vec3{0, 0, -1}}) {
@@ -415,6 +438,11 @@ class Finder {
         ncells_(s.topology().sweep.cells.size()),
         by_cell_(cu_.contacts.size()),
         cache_(cu_.contacts.size()) {
+    for (const ObservableState& o : s.states()) {
+      widened_.emplace_back();
+      for (const ReactionPiece& rp : o.reaction)
+        widened_.back().push_back(widened(rp.piece.range, s.observation_tau()));
+    }
     for (std::size_t h = 0; h < cu_.contacts.size(); ++h) {
       by_cell_[h].resize(ncells_);
       cache_[h].resize(ncells_);
@@ -452,20 +480,35 @@ class Finder {
 
   // A certified configuration at observed rotation t: the interior point of
   // the cell's intersection, or of the intersection of the cuts at t.
+  // The cut of contact h at the n-th candidate rotation t of cell c (cached:
+  // pairs share contacts), or nullopt when t is outside its envelope.
+  const std::optional<CellRegion>& cut_at(std::size_t h, std::size_t c, std::size_t n,
+                                          const Turn& t) {
+    auto it = cuts_.find({h, c, n});
+    if (it != cuts_.end()) return it->second;
+    const ContactEnvelope& env = cu_.contacts[h];
+    std::optional<CellRegion> r;
+    if (orientation_in_envelope(env, t))
+      r = swept_segment_region(contact_sweep(model_, env, arc_at(env, t)), cu_.requested_slack);
+    return cuts_.emplace(std::array<std::size_t, 3>{h, c, n}, std::move(r)).first->second;
+  }
+
+  // A certified configuration at observed rotation t (the n-th candidate of
+  // cell c): the interior point of the cell's intersection, or of the
+  // intersection of the cuts at t.
   std::optional<ConfigWitness> witness_at(int i, int j, const std::vector<int>& contacts,
                                           const std::optional<Point2>& cell_point, const Turn& t,
-                                          int cell) const {
+                                          std::size_t c, std::size_t n) {
     const Orientation phi = orientation_of(t);
+    const int cell = static_cast<int>(c);
     if (cell_point && certified(i, j, cell_point->x, cell_point->y, phi))
       return ConfigWitness{cell_point->x, cell_point->y, phi, cell};
     CellRegion cut;
     bool first = true;
     for (int h : contacts) {
-      const ContactEnvelope& env = cu_.contacts[static_cast<std::size_t>(h)];
-      if (!orientation_in_envelope(env, t)) return std::nullopt;
-      CellRegion one =
-          swept_segment_region(contact_sweep(model_, env, arc_at(env, t)), cu_.requested_slack);
-      cut = first ? std::move(one) : intersection(cut, one);
+      const auto& one = cut_at(static_cast<std::size_t>(h), c, n, t);
+      if (!one) return std::nullopt;
+      cut = first ? *one : intersection(cut, *one);
       first = false;
       if (cut.is_empty()) return std::nullopt;
     }
@@ -480,6 +523,9 @@ class Finder {
   std::size_t ncells_;
   std::vector<std::vector<std::vector<std::size_t>>> by_cell_;  // [contact][cell] -> cells
   std::vector<std::vector<CachedRegion>> cache_;
+  std::map<std::array<std::size_t, 3>, std::optional<CellRegion>> cuts_;  // [contact, cell, n]
+  std::map<std::size_t, std::vector<Turn>> candidates_;                   // [cell]
+  std::vector<std::vector<TurnRange>> widened_;  // [state][piece]: range widened by tau_r
 };
 
 ConfusablePair Finder::pair(int i, int j, ConfusableStats& stats) {
@@ -498,11 +544,12 @@ ConfusablePair Finder::pair(int i, int j, ConfusableStats& stats) {
     std::size_t k, l;
     Vec3 g;
   };
+  const auto& wa = widened_[static_cast<std::size_t>(i)];
+  const auto& wb = widened_[static_cast<std::size_t>(j)];
   std::vector<std::pair<std::size_t, std::size_t>> seen;  // pieces seen from one window
   for (std::size_t k = 0; k < a.reaction.size(); ++k)
     for (std::size_t l = 0; l < b.reaction.size(); ++l)
-      if (windows_meet(a.reaction[k].piece.range, b.reaction[l].piece.range, tau))
-        seen.emplace_back(k, l);
+      if (ranges_overlap(wa[k], wb[l])) seen.emplace_back(k, l);
   std::map<std::pair<std::size_t, std::size_t>, std::optional<Vec3>> tested;
   auto test = [&](std::size_t k, std::size_t l) -> const std::optional<Vec3>& {
     auto it = tested.find({k, l});
@@ -568,21 +615,26 @@ ConfusablePair Finder::pair(int i, int j, ConfusableStats& stats) {
     std::vector<Overlap> here;  // force-confusable pieces this cell can see
     if (out.force)
       for (const auto& [k, l] : seen)
-        if (ranges_overlap(cell_range, widened(a.reaction[k].piece.range, tau)) &&
-            ranges_overlap(cell_range, widened(b.reaction[l].piece.range, tau)))
+        if (ranges_overlap(cell_range, wa[k]) && ranges_overlap(cell_range, wb[l]))
           if (const auto& g = test(k, l)) here.push_back({k, l, *g});
     if (!here.empty()) out.joint = true;
     if (out.config_witness && (here.empty() || out.joint_config)) continue;
     const std::optional<Point2> point = meet.interior_point();
-    for (const Turn& t : spread(ec.lo, ec.hi)) {
+    auto cand = candidates_.find(c);
+    if (cand == candidates_.end()) cand = candidates_.emplace(c, spread(ec.lo, ec.hi)).first;
+    for (std::size_t n = 0; n < cand->second.size(); ++n) {
       if (out.config_witness && out.joint_config) break;
-      const auto w = witness_at(i, j, contacts, point, t, static_cast<int>(c));
+      const auto w = witness_at(i, j, contacts, point, cand->second[n], c, n);
       if (!w) continue;
       if (!out.config_witness) out.config_witness = w;
       if (out.joint_config) continue;
+      // The observation window at the witness's orientation sees both pieces
+      // (whose DGs hold the significant o.g).
+      const Turn at = Turn::of(w->phi);
+      const TurnRange window{at.turned(-tau), at.turned(tau), false};
       for (const Overlap& o : here) {
-        if (s_.force_observable(i, w->phi, o.g) && s_.force_observable(j, w->phi, o.g) &&
-            significant(task, o.g)) {
+        if (ranges_overlap(window, a.reaction[o.k].piece.range) &&
+            ranges_overlap(window, b.reaction[o.l].piece.range) && significant(task, o.g)) {
           out.joint_config = w;
           out.joint_force = ForceWitness{o.g, static_cast<int>(o.k), static_cast<int>(o.l)};
           break;

@@ -258,6 +258,8 @@ TEST_P(ConfusableStates, EveryWitnessHoldsIndependently) {
       EXPECT_TRUE(p.joint && p.config && p.force);
       EXPECT_TRUE(config_holds(p, *p.joint_config));
       EXPECT_TRUE(force_holds(p, *p.joint_force));
+      EXPECT_TRUE(w.states.force_observable(p.i, p.joint_config->phi, p.joint_force->g));
+      EXPECT_TRUE(w.states.force_observable(p.j, p.joint_config->phi, p.joint_force->g));
       // Both pieces seen from the window of the witness's observed orientation.
       const Turn at = Turn::of(p.joint_config->phi);
       const Rational& tau = w.states.observation_tau();
