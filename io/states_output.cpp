@@ -173,6 +173,7 @@ nlohmann::json confusable_json(const Confusable& confusable) {
 
 std::string confusable_table(const ContactModel& model, const Topology& topo,
                              const Confusable& confusable) {
+  // (conf? / jnt?: the flag without a certified witness, an outer answer.)
   std::ostringstream out;
   const ConfusableStats& st = confusable.stats;
   long config = 0, force = 0, joint = 0;
@@ -184,19 +185,22 @@ std::string confusable_table(const ContactModel& model, const Topology& topo,
   out << "confusable pairs (5.5.3, S16) of " << st.pairs << ": " << config << " config, " << force
       << " force, " << joint << " joint; unwitnessed (outer answers): " << st.config_unwitnessed
       << " config, " << st.joint_unwitnessed << " joint\n";
-  out << "  force tests " << st.piece_pairs << " (unbounded " << st.force_paths[0]
-      << ", float vertex " << st.force_paths[1] << ", duality bounds " << st.force_paths[2]
-      << ", enumeration " << st.force_paths[3] << "); cells " << st.cells << ", boxes meet "
-      << st.cells_after_bbox << ", nonempty " << st.cells_nonempty << "; " << st.regions
-      << " cell regions\n";
+  out << "  force tests " << st.piece_pairs << " (box " << st.force_paths[0] << ", unbounded "
+      << st.force_paths[1] << ", float vertex " << st.force_paths[2] << ", duality bounds "
+      << st.force_paths[3] << ", enumeration " << st.force_paths[4] << "); cells " << st.cells
+      << ", boxes meet " << st.cells_after_bbox << ", nonempty " << st.cells_nonempty << "; "
+      << st.regions << " cell regions\n";
   auto names = [&](int id) {
     std::string s;
     for (int h : topo.states.states[static_cast<std::size_t>(id)].contacts)
       s += (s.empty() ? "" : " ") + model.contacts()[static_cast<std::size_t>(h)].name;
     return s;
   };
+  // One line per pair that is config-confusable (the force-only pairs, whose
+  // configurations never meet, are only counted above).
   char line[512];
   for (const ConfusablePair& p : confusable.pairs) {
+    if (!p.config) continue;
     std::snprintf(line, sizeof line, "  %4d %4d  %-6s %-5s %-5s  %s | %s\n", p.i, p.j,
                   p.config ? (p.config_witness ? "config" : "conf?") : "-", p.force ? "force" : "-",
                   p.joint ? (p.joint_config ? "joint" : "jnt?") : "-", names(p.i).c_str(),

@@ -43,7 +43,8 @@ std::string states_table(const ContactModel& model, const Topology& topo,
 // only pairs with a flag set.
 nlohmann::json confusable_json(const Confusable& confusable);
 
-// A short block for the table: the counts and one line per confusable pair.
+// A short block for the table: the counts and one line per config-confusable
+// pair.
 std::string confusable_table(const ContactModel& model, const Topology& topo,
                              const Confusable& confusable);
 

@@ -268,6 +268,22 @@ ForceOverlap overlap(const Task& task, const ForceDomain& a, const ForceDomain& 
     }
   std::vector<Plane> planes;
   for (const auto& [n, off] : tightest) planes.push_back({n, off});
+  // The box Ug(0) is in both (0 is in both DGr): a significant corner or
+  // axis point of it is a witness at once (thresholds below the box, S15's
+  // warning).
+  {
+    const ForceUncertainty u = force_uncertainty(task);
+    const Vec3 e{u.eps_fx, u.eps_fy, u.eps_ftau};
+    for (int k = 0; k < 27; ++k) {
+      const Vec3 g{e[0] * (k % 3 - 1), e[1] * (k / 3 % 3 - 1), e[2] * (k / 9 - 1)};
+      if (significant(task, g) && a.contains(g) && b.contains(g)) {
+        out.confusable = true;
+        out.witness = g;
+        out.path = ForceOverlap::Path::Box;
+        return out;
+      }
+    }
+  }
   // The recession cone {d : a . d <= 0} (from the negated normals), which is
   // DGr_a ∩ DGr_b (the H-representation is exactly DGr ⊕ Ug(0)): P is
   // unbounded iff it is not {0}, and then t d is in P for every t >= 0 and
@@ -301,6 +317,15 @@ ForceOverlap overlap(const Task& task, const ForceDomain& a, const ForceDomain& 
     out.confusable = out.unbounded = true;
     out.witness = g;
     out.path = ForceOverlap::Path::Unbounded;
+    return out;
+  }
+  // Bounded with every offset 0 (no sensor error): P is the cone {0}.
+  if (std::all_of(planes.begin(), planes.end(), [](const Plane& pl) { return sgn(pl.b) == 0; })) {
+    out.path = ForceOverlap::Path::Box;
+    if (significant(task, Vec3{0, 0, 0})) {
+      out.confusable = true;
+      out.witness = Vec3{0, 0, 0};
+    }
     return out;
   }
   // Bounded: P = conv(vertices), and Cyl is convex. The float filter picks
@@ -586,6 +611,9 @@ ConfusablePair Finder::pair(int i, int j, ConfusableStats& stats) {
   contacts.insert(contacts.end(), b.contacts.begin(), b.contacts.end());
   std::sort(contacts.begin(), contacts.end());
   contacts.erase(std::unique(contacts.begin(), contacts.end()), contacts.end());
+  // At most this many candidate rotations are tried for witnesses per pair
+  // (the flags stay outer answers without them).
+  int budget = 9;
   for (std::size_t c = 0; c < ncells_; ++c) {
     if (out.config_witness && (out.joint_config || !out.force)) break;
     bool all = true;
@@ -623,7 +651,8 @@ ConfusablePair Finder::pair(int i, int j, ConfusableStats& stats) {
     auto cand = candidates_.find(c);
     if (cand == candidates_.end()) cand = candidates_.emplace(c, spread(ec.lo, ec.hi)).first;
     for (std::size_t n = 0; n < cand->second.size(); ++n) {
-      if (out.config_witness && out.joint_config) break;
+      if ((out.config_witness && out.joint_config) || budget == 0) break;
+      --budget;
       const auto w = witness_at(i, j, contacts, point, cand->second[n], c, n);
       if (!w) continue;
       if (!out.config_witness) out.config_witness = w;

@@ -70,7 +70,7 @@ struct ConfusableStats {
   long cells_nonempty = 0;            // whose regions' intersection is nonempty
   long regions = 0;                   // cell regions built (each once)
   long piece_pairs = 0;               // force tests run (pairs of pieces seen from one window)
-  std::array<long, 4> force_paths{};  // of those, by ForceOverlap::Path
+  std::array<long, 5> force_paths{};  // of those, by ForceOverlap::Path
   long config_unwitnessed = 0;        // pairs with config true and no certified witness
   long joint_unwitnessed = 0;         // pairs with joint true and no certified witness pair
 };
@@ -82,10 +82,12 @@ struct ForceOverlap {
   bool unbounded = false;
   std::optional<Vec3> witness;
   long segments = 0;  // lines plane_p ∩ plane_q clipped exactly
-  // How it was decided: P unbounded; a vertex the float filter found,
+  // How it was decided: a significant point of the box Ug(0) (in both), or
+  // P = {0} (no sensor error, bounded);
+  // P unbounded; a vertex the float filter found,
   // solved and checked exactly; P's supports bounded inside Cyl by exact
   // duality certificates; the exact enumeration.
-  enum class Path { Unbounded, FloatVertex, DualBound, Enumeration };
+  enum class Path { Box, Unbounded, FloatVertex, DualBound, Enumeration };
   Path path = Path::Enumeration;
 };
 // The recession cone is DGr_a ∩ DGr_b when the reaction cones are given
