@@ -32,7 +32,10 @@
 //     certified configuration with a force in both states' DG at its
 //     orientation (StateModel::force_observable) that is significant.
 // Every witness is exact and checked before it is reported
-// (tests/confusable_test.cpp checks them again independently).
+// (tests/confusable_test.cpp checks them again independently). Witnesses are
+// sought at up to 9 rational rotations of a cell's range per pair (the
+// interior point of the cells' intersection, then of the cuts' at that
+// rotation); without one the flag stands as an outer answer.
 #pragma once
 
 #include <array>
