@@ -3,6 +3,7 @@
 // pieces, per piece its nominal reaction directions DGr_n (5.3.2) as an exact
 // cone in the gripper frame, and per piece of its realization under deviation
 // the reaction cone DGr (5.4.2) and the force domain DGr ⊕ Ug(0) of DG (5.5.2);
+// then the confusable pairs of states (5.5.3, states/confusable.h).
 // --svg draws DR and DC, DGr in the dual plane and DG (io/states_svg.h).
 #include <CLI/CLI.hpp>
 
@@ -18,6 +19,7 @@
 #include "cspace/topology.h"
 #include "io/states_output.h"
 #include "io/states_svg.h"
+#include "states/confusable.h"
 #include "states/observation.h"
 #include "states/reaction.h"
 
@@ -77,10 +79,16 @@ int States::run() {
   const auto reactions = nominal_reactions(model, topo);
   set_activity("computing the envelopes and the reaction cones under deviation of " + task_.path);
   const StateModel observable(model, topo);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  set_activity("computing the confusable pairs of states of " + task_.path);
+  const auto t1 = std::chrono::steady_clock::now();
+  const Confusable confusable = confusable_states(observable);
+  const auto t2 = std::chrono::steady_clock::now();
+  const double seconds = std::chrono::duration<double>(t2 - t0).count();
+  const double pairs_seconds = std::chrono::duration<double>(t2 - t1).count();
   set_activity("writing the outputs of " + task_.path);
-  const std::string json = states_json(model, topo, reactions, observable).dump(1) + "\n";
+  nlohmann::json j = states_json(model, topo, reactions, observable);
+  j["confusable"] = confusable_json(confusable);
+  const std::string json = j.dump(1) + "\n";
   std::vector<std::pair<std::string, std::string>> pictures;
   if (!svg_dir_.empty()) {
     set_activity("drawing the pictures of " + task_.path);
@@ -92,8 +100,10 @@ int States::run() {
   std::ostream& human = json_.empty() ? std::cerr : std::cout;
   if (json_.empty()) print_result(json);
   human << states_table(model, topo, reactions, observable);
+  human << confusable_table(model, topo, confusable);
   char line[96];
-  std::snprintf(line, sizeof line, "time: %.2f s\n", seconds);
+  std::snprintf(line, sizeof line, "time: %.2f s (confusable pairs %.2f s)\n", seconds,
+                pairs_seconds);
   human << line;
   std::string wrote = json_;
   if (!svg_dir_.empty())
