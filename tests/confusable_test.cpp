@@ -324,6 +324,9 @@ std::vector<Fixture> small_fixtures() {
   std::vector<Fixture> out;
   for (const Fixture& f : testing_support::split_long(testing_support::fixtures(), false))
     if (f.name == "block_corner" || f.name == "flush_rational") out.push_back(f);
+#ifdef FINEPLAN_CONFUSABLE_SANITIZED
+  out.resize(1);  // block_corner only: minutes a fixture under the sanitizers
+#endif
   return out;
 }
 INSTANTIATE_TEST_SUITE_P(Corpus, ConfusableStates, ::testing::ValuesIn(small_fixtures()),

@@ -10,13 +10,16 @@ tools/deps.sh
 export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
 cmake --preset release >/dev/null
 cmake --build --preset release -j"$(nproc)"
-rm -rf out/cspace out/uncertainty
+rm -rf out/cspace out/uncertainty out/states
 mkdir -p out
 build/release/apps/fineplan cspace default --json out/cspace.json --svg out/cspace --dot out/gnom.dot
 echo "where the goal (50, 25, 0) lies:"
 build/release/apps/fineplan locate default 50 25 0
 build/release/apps/fineplan uncertainty default --json out/uncertainty.json --svg out/uncertainty
-build/release/apps/fineplan states default --json out/states.json
+build/release/apps/fineplan states default --json out/states.json --svg out/states
+echo "what pushing into the corner (-1, -1, 0) can do at the goal:"
+build/release/apps/fineplan outcomes default 50 25 0 -1 -1 0
 echo "fineplan: topology in out/cspace.json; G-Nom in out/gnom.svg; slices in out/cspace/;"
 echo "          envelopes and cell regions in out/uncertainty.json; pictures in out/uncertainty/;"
-echo "          states with their nominal reaction cones in out/states.json"
+echo "          states, their reaction cones, force domains and confusable pairs in out/states.json;"
+echo "          their pictures (DR / DC, DGr, DG) in out/states/"
