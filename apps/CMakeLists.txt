@@ -21,7 +21,8 @@ set(FINEPLAN_APP_SOURCES
   commands/motion.cpp
   commands/states.cpp
   commands/estimate.cpp
-  commands/outcomes.cpp)
+  commands/outcomes.cpp
+  commands/operators.cpp)
 function(fineplan_app name policy)
   add_executable(${name} ${FINEPLAN_APP_SOURCES})
   target_link_libraries(${name} PRIVATE fineplan::io CLI11::CLI11 Threads::Threads)

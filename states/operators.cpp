@@ -340,4 +340,83 @@ Outcomes OperatorModel::outcomes(int id, const Vec3& t, Phase phase) const {
   return out;
 }
 
+namespace {
+
+// f(v) = <v, e> + |v| |P e| <= 0 (phase 2 of groups A and C cannot use e at v).
+bool never_along(const Vec3& v, const Vec3& e, const VelocityUncertainty& p) {
+  return sign_plus_sqrt(dot3(v, e), Rational(1), dot3(v, v) * p_norm2(p, e)) <= 0;
+}
+
+bool cone_out(const Cone& c, const std::array<Vec3, 3>& tri, const VelocityUncertainty& p) {
+  return std::all_of(c.generators().begin(), c.generators().end(), [&](const Vec3& e) {
+    return std::all_of(tri.begin(), tri.end(), [&](const Vec3& v) { return never_along(v, e, p); });
+  });
+}
+
+// Group B cannot hold on the triangle for this sub-piece: some inward facet
+// normal a has <a, v> - |v| |P a| > 0 at the three vertices.
+bool balance_out(const Cone& k, const std::array<Vec3, 3>& tri, const VelocityUncertainty& p) {
+  if (k.is_whole_space()) return false;
+  return std::any_of(k.normals().begin(), k.normals().end(), [&](const Vec3& a) {
+    return std::all_of(tri.begin(), tri.end(), [&](const Vec3& v) {
+      return sign_plus_sqrt(dot3(a, v), Rational(-1), dot3(v, v) * p_norm2(p, a)) > 0;
+    });
+  });
+}
+
+Vec3 sum3(const Vec3& a, const Vec3& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+
+void subdivide(const std::array<Vec3, 3>& t, int depth, std::vector<std::array<Vec3, 3>>& out) {
+  if (depth == 0) {
+    out.push_back(t);
+    return;
+  }
+  // Each midpoint direction scaled to a primitive vector: the same direction.
+  const Vec3 ab = primitive(sum3(t[0], t[1])), bc = primitive(sum3(t[1], t[2])),
+             ca = primitive(sum3(t[2], t[0]));
+  subdivide({t[0], ab, ca}, depth - 1, out);
+  subdivide({ab, t[1], bc}, depth - 1, out);
+  subdivide({ca, bc, t[2]}, depth - 1, out);
+  subdivide({ab, bc, ca}, depth - 1, out);
+}
+
+}  // namespace
+
+std::vector<SphereTriangle> outcome_sphere(const OperatorModel& ops, int state, int depth) {
+  const StateOperators& so = ops.state(state);
+  const VelocityUncertainty& p = ops.velocity();
+  std::vector<std::array<Vec3, 3>> tris;
+  for (int sx : {1, -1})
+    for (int sy : {1, -1})
+      for (int sz : {1, -1}) {
+        std::array<Vec3, 3> t{Vec3{Rational(sx), 0, 0}, Vec3{0, Rational(sy), 0},
+                              Vec3{0, 0, Rational(sz)}};
+        if (sx * sy * sz < 0) std::swap(t[1], t[2]);  // counter-clockwise from outside
+        subdivide(t, depth, tris);
+      }
+  std::vector<SphereTriangle> out;
+  out.reserve(tris.size());
+  for (const auto& tri : tris) {
+    SphereTriangle st;
+    st.vertices = tri;
+    st.possible.self =
+        !std::all_of(so.pieces.begin(), so.pieces.end(),
+                     [&](const OperatorPiece& pc) { return balance_out(pc.reaction, tri, p); });
+    st.possible.free =
+        !std::all_of(so.pieces.begin(), so.pieces.end(), [&](const OperatorPiece& pc) {
+          return std::any_of(
+              pc.normals.begin(), pc.normals.end(),
+              [&](const std::optional<Cone>& n) { return n && cone_out(*n, tri, p); });
+        });
+    for (const Transition& tr : so.transitions)
+      if ((tr.whole || !cone_out(tr.generators, tri, p)) &&
+          (st.possible.states.empty() || st.possible.states.back() != tr.to))
+        st.possible.states.push_back(tr.to);
+    out.push_back(std::move(st));
+  }
+  return out;
+}
+
 }  // namespace fineplan

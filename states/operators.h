@@ -54,6 +54,7 @@
 // (possible contiguity under deviation, outer), or that G-Nom joins.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -145,5 +146,26 @@ class OperatorModel {
   mutable std::vector<char> joined_;
   mutable Stats stats_;
 };
+
+// The sphere of directions of one state partitioned by possible outcomes
+// (fig. 6.6's redistribution, STATES.md S21, P5): the octahedron's eight
+// faces, each cut into 4^depth spherical triangles (midpoints of the edges,
+// not normalized: directions are homogeneous, so every vertex is rational),
+// each labelled with the phase-2 outcomes that are not certified impossible on
+// the whole triangle (the cone of its three vertices). An outer label: every
+// direction of the triangle has its outcomes among them. Certified out, exact,
+// from the values at the three vertices (S21):
+//   group A and C: f(t) = <t, e> + |t| |P e| is convex and positively
+//     homogeneous, so f <= 0 at the vertices holds on the triangle (A: every
+//     generator of the transition; C: on every sub-piece some contact with
+//     every generator);
+//   group B: g(t) = <a, t> - |t| |P a| for an inward facet normal a of the
+//     reaction cone is concave, so g > 0 at the vertices separates E(t) from
+//     the negated cone on the whole triangle (on every sub-piece some facet).
+struct SphereTriangle {
+  std::array<Vec3, 3> vertices;  // counter-clockwise seen from outside
+  Outcomes possible;
+};
+std::vector<SphereTriangle> outcome_sphere(const OperatorModel& ops, int state, int depth);
 
 }  // namespace fineplan

@@ -391,6 +391,45 @@ TEST(Cli, OutcomesAtTheGoalAndInABatch) {
   fs::remove_all(d);
 }
 
+TEST(Cli, OperatorsPartitionsTheDirectionsOfTheGoalState) {
+  fs::path d = temp_dir();
+  const std::string json = (d / "ops.json").string(), svg = (d / "ops.svg").string();
+  Outcome r =
+      run("fineplan", "operators default 50 25 0 --depth 2 --json " + json + " --svg " + svg);
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream in(json);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["depth"], 2);
+  std::size_t triangles = 0;
+  double area = 0;
+  bool self = false, free = false;
+  for (const auto& region : j["regions"]) {
+    triangles += region["triangles"].size();
+    area += region["area_fraction"].get<double>();
+    for (const auto& o : region["outcomes"]) {
+      self = self || o == "self";
+      free = free || o == "free";
+    }
+  }
+  EXPECT_EQ(triangles, 128U);
+  EXPECT_NEAR(area, 1.0, 1e-9);
+  EXPECT_TRUE(self && free);
+  EXPECT_GE(j["regions"].size(), 2U);
+  std::ifstream pic(svg);
+  std::string head;
+  std::getline(pic, head);
+  EXPECT_NE(head.find("<svg"), std::string::npos);
+  // Bad input: a depth out of range, a free configuration; nothing written.
+  fs::remove(json);
+  Outcome deep = run("fineplan", "operators default 50 25 0 --depth 9 --json " + json);
+  EXPECT_EQ(deep.status, 2) << deep.out;
+  Outcome free_c = run("fineplan", "operators default 70 40 0 --json " + json);
+  EXPECT_EQ(free_c.status, 2) << free_c.out;
+  EXPECT_NE(free_c.out.find("not in contact"), std::string::npos) << free_c.out;
+  EXPECT_FALSE(fs::exists(json));
+  fs::remove_all(d);
+}
+
 TEST(Cli, LocateTheGoal) {
   Outcome r = run_json("fineplan", "locate default 50 25 0");
   ASSERT_EQ(r.status, 0) << r.out;

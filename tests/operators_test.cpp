@@ -21,6 +21,7 @@
 #include <iostream>
 #include <numbers>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -153,6 +154,54 @@ TEST(GroupB, PhaseTwoAgreesWithTheQuadraticProgram) {
   EXPECT_GT(out, 300);
 }
 
+TEST(OutcomeSphere, EveryDirectionOfATriangleHasItsOutcomesInTheLabel) {
+  // The default task's goal state and its neighbours: the label of a triangle
+  // holds the phase-2 outcomes of its vertices and of positive combinations of
+  // them (exact membership, an independent path: OperatorModel::outcomes).
+  const Task task = parse_task(default_task_text(), "default");
+  const ContactModel model(task);
+  const Topology topo = topology(model);
+  const StateModel states(model, topo);
+  const OperatorModel ops(model, topo, states.cur());
+  const int goal = locate(model, topo, Rational(50), Rational(25), Orientation::from_t(0)).state;
+  ASSERT_GE(goal, 0);
+  std::mt19937_64 rng(66);
+  std::uniform_int_distribution<long> w(0, 4);
+  std::set<std::vector<int>> labels;
+  for (int state : {goal, 17, 40}) {
+    const std::vector<SphereTriangle> tris = outcome_sphere(ops, state, 2);
+    ASSERT_EQ(tris.size(), 8U * 16U);
+    long checked = 0;
+    for (const SphereTriangle& t : tris) {
+      auto within = [&](const Outcomes& o) {
+        if (o.self && !t.possible.self) return false;
+        if (o.free && !t.possible.free) return false;
+        return std::includes(t.possible.states.begin(), t.possible.states.end(), o.states.begin(),
+                             o.states.end());
+      };
+      std::vector<Vec3> dirs(t.vertices.begin(), t.vertices.end());
+      for (int k = 0; k < 3; ++k) {
+        const long a = w(rng) + 1, b = w(rng), c = w(rng);
+        dirs.push_back({a * t.vertices[0][0] + b * t.vertices[1][0] + c * t.vertices[2][0],
+                        a * t.vertices[0][1] + b * t.vertices[1][1] + c * t.vertices[2][1],
+                        a * t.vertices[0][2] + b * t.vertices[1][2] + c * t.vertices[2][2]});
+      }
+      for (const Vec3& d : dirs) {
+        ASSERT_TRUE(within(ops.outcomes(state, d, Phase::Two)))
+            << "state " << state << ", direction " << to_string(d);
+        ++checked;
+      }
+      std::vector<int> l = t.possible.states;
+      l.push_back(t.possible.self ? -2 : -3);
+      l.push_back(t.possible.free ? -1 : -4);
+      labels.insert(l);
+    }
+    EXPECT_EQ(checked, 128 * 6);
+  }
+  // At the goal, pushing into the corner and pulling away differ.
+  EXPECT_GE(labels.size(), 3U);
+}
+
 // ---------------------------------------------------------------------------
 // Deviated worlds.
 
@@ -247,7 +296,10 @@ TEST_P(Operators, EveryRealOutcomeIsListed) {
     ADD_FAILURE() << what << ": real contacts" << names << " at (" << to_string(d.x) << ", "
                   << to_string(d.y) << ", t=" << d.phi.t_string() << "), t = " << to_string(t);
   };
-  for (int world = 0; world < kWorlds; ++world) {
+  // kWorlds valid worlds (deviated static objects that overlap are not one:
+  // touching_statics loses most draws), of at most 20 kWorlds tries.
+  int worlds = 0;
+  for (int attempt = 0; worlds < kWorlds && attempt < 20 * kWorlds; ++attempt) {
     const auto dev = draw_deviation(task, b, s, s.chance(2) ? 0 : (s.chance(2) ? 1 : -1));
     const Task real_task = deviated_task(task, dev);
     try {
@@ -255,6 +307,7 @@ TEST_P(Operators, EveryRealOutcomeIsListed) {
     } catch (const TaskError&) {
       continue;
     }
+    ++worlds;
     const ContactModel real(real_task);
     for (int k = 0; k < kDrawsPerWorld; ++k) {
       const auto d = testing_support::draw_real(topo, task, real, real_task, s, reach);
@@ -355,10 +408,10 @@ TEST_P(Operators, EveryRealOutcomeIsListed) {
   }
   const OperatorModel::Stats& built = ops.stats();
   std::cout << "[ operators] " << GetParam().name << ": " << built.pieces << " pieces, "
-            << built.transitions << " transitions (" << built.degenerate
-            << " degenerate); " << n.real_contacts << " real contacts, " << n.stay << " stay, "
-            << n.free << " free, " << n.approach << " approach, " << n.leave << " leave, "
-            << n.phase2 << " phase-2 draws, " << n.misses << " misses\n";
+            << built.transitions << " transitions (" << built.degenerate << " degenerate); "
+            << n.real_contacts << " real contacts, " << n.stay << " stay, " << n.free << " free, "
+            << n.approach << " approach, " << n.leave << " leave, " << n.phase2
+            << " phase-2 draws, " << n.misses << " misses\n";
   EXPECT_EQ(n.misses, 0);
   EXPECT_GT(n.real_contacts, 0);
   EXPECT_GT(n.stay, 0);

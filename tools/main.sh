@@ -19,7 +19,9 @@ build/release/apps/fineplan uncertainty default --json out/uncertainty.json --sv
 build/release/apps/fineplan states default --json out/states.json --svg out/states
 echo "what pushing into the corner (-1, -1, 0) can do at the goal:"
 build/release/apps/fineplan outcomes default 50 25 0 -1 -1 0
+build/release/apps/fineplan operators default 50 25 0 --json out/operators.json --svg out/operators.svg
 echo "fineplan: topology in out/cspace.json; G-Nom in out/gnom.svg; slices in out/cspace/;"
 echo "          envelopes and cell regions in out/uncertainty.json; pictures in out/uncertainty/;"
 echo "          states, their reaction cones, force domains and confusable pairs in out/states.json;"
-echo "          their pictures (DR / DC, DGr, DG) in out/states/"
+echo "          their pictures (DR / DC, DGr, DG) in out/states/; the goal state's directions by"
+echo "          possible outcome in out/operators.json and out/operators.svg"

@@ -44,5 +44,6 @@ std::unique_ptr<Command> make_motion();
 std::unique_ptr<Command> make_states();
 std::unique_ptr<Command> make_estimate();
 std::unique_ptr<Command> make_outcomes();
+std::unique_ptr<Command> make_operators();
 
 }  // namespace fineplan::cli

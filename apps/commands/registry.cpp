@@ -17,6 +17,7 @@ std::vector<std::unique_ptr<Command>> all_commands() {
   out.push_back(make_states());
   out.push_back(make_estimate());
   out.push_back(make_outcomes());
+  out.push_back(make_operators());
   return out;
 }
 
