@@ -198,7 +198,8 @@ std::optional<Cone> Cone::pointed_hull(const std::vector<Vec3>& g) {
   const double top = std::max({std::abs(cd[0]), std::abs(cd[1]), std::abs(cd[2])});
   if (!(top > 0)) return std::nullopt;
   Vec3 c;
-  for (std::size_t i = 0; i < 3; ++i) c[i] = Rational(static_cast<long>(std::lround(cd[i] / top * (1 << 20))));
+  for (std::size_t i = 0; i < 3; ++i)
+    c[i] = Rational(static_cast<long>(std::lround(cd[i] / top * (1 << 20))));
   std::vector<Rational> h;  // c . g
   h.reserve(g.size());
   for (const Vec3& v : g) {
