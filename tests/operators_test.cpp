@@ -417,14 +417,11 @@ TEST_P(Operators, EveryRealOutcomeIsListed) {
   EXPECT_GT(n.stay, 0);
 }
 
-// Under the sanitizers (minutes a fixture): the default task and one corpus
-// task with vertex-on-vertex contacts.
+// Under the sanitizers (ten minutes for a corpus task): the default task only.
 std::vector<Fixture> operator_fixtures() {
   std::vector<Fixture> all = testing_support::split_long(testing_support::fixtures(), false);
 #ifdef FINEPLAN_OPERATORS_SANITIZED
-  std::erase_if(all, [](const Fixture& f) {
-    return f.name != "block_corner" && f.name != "vertex_on_vertex";
-  });
+  std::erase_if(all, [](const Fixture& f) { return f.name != "block_corner"; });
 #endif
   return all;
 }
