@@ -35,13 +35,7 @@
 #include "tests/support/fixtures.h"
 #include "tests/support/rationals.h"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define FINEPLAN_CONFUSABLE_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define FINEPLAN_CONFUSABLE_SANITIZED 1
-#endif
-#endif
+#include "tests/support/sanitized.h"
 
 namespace fineplan {
 namespace {
@@ -50,7 +44,7 @@ using testing_support::Fixture;
 using testing_support::frac;
 using testing_support::ParamName;
 
-#ifdef FINEPLAN_CONFUSABLE_SANITIZED
+#ifdef FINEPLAN_SANITIZED
 constexpr int kGridPiecePairs = 8, kRandomTrials = 40;
 #else
 constexpr int kGridPiecePairs = 40, kRandomTrials = 200;
@@ -324,7 +318,7 @@ std::vector<Fixture> small_fixtures() {
   std::vector<Fixture> out;
   for (const Fixture& f : testing_support::split_long(testing_support::fixtures(), false))
     if (f.name == "block_corner" || f.name == "flush_rational") out.push_back(f);
-#ifdef FINEPLAN_CONFUSABLE_SANITIZED
+#ifdef FINEPLAN_SANITIZED
   out.resize(1);  // block_corner only: minutes a fixture under the sanitizers
 #endif
   return out;

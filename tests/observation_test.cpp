@@ -36,13 +36,7 @@
 #include "tests/support/rationals.h"
 #include "tests/support/state_draws.h"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define FINEPLAN_OBSERVATION_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define FINEPLAN_OBSERVATION_SANITIZED 1
-#endif
-#endif
+#include "tests/support/sanitized.h"
 
 namespace fineplan {
 namespace {
@@ -52,7 +46,7 @@ using testing_support::frac;
 using testing_support::ParamName;
 using testing_support::Sampler;
 
-#ifdef FINEPLAN_OBSERVATION_SANITIZED
+#ifdef FINEPLAN_SANITIZED
 constexpr int kWorlds = 3, kDrawsPerWorld = 40;
 #else
 constexpr int kWorlds = 12, kDrawsPerWorld = 150;

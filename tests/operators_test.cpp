@@ -35,13 +35,7 @@
 #include "tests/support/fixtures.h"
 #include "tests/support/state_draws.h"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define FINEPLAN_OPERATORS_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define FINEPLAN_OPERATORS_SANITIZED 1
-#endif
-#endif
+#include "tests/support/sanitized.h"
 
 namespace fineplan {
 namespace {
@@ -51,7 +45,7 @@ using testing_support::frac;
 using testing_support::ParamName;
 using testing_support::Sampler;
 
-#ifdef FINEPLAN_OPERATORS_SANITIZED
+#ifdef FINEPLAN_SANITIZED
 constexpr int kWorlds = 2, kDrawsPerWorld = 30, kDirections = 6;
 #else
 constexpr int kWorlds = 8, kDrawsPerWorld = 100, kDirections = 12;
@@ -420,7 +414,7 @@ TEST_P(Operators, EveryRealOutcomeIsListed) {
 // Under the sanitizers (ten minutes for a corpus task): the default task only.
 std::vector<Fixture> operator_fixtures() {
   std::vector<Fixture> all = testing_support::split_long(testing_support::fixtures(), false);
-#ifdef FINEPLAN_OPERATORS_SANITIZED
+#ifdef FINEPLAN_SANITIZED
   std::erase_if(all, [](const Fixture& f) { return f.name != "block_corner"; });
 #endif
   return all;

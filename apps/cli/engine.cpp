@@ -64,4 +64,16 @@ const OperatorModel& Engine::operators() {
   return *operators_;
 }
 
+int contact_state(Engine& engine, const Configuration3& c) {
+  const ContactModel& model = engine.model();
+  check_in_window(model, c.phi, "PHI");
+  const ConfigurationLocation loc = locate(model, engine.topology(), c.x, c.y, c.phi);
+  if (loc.state < 0)
+    throw UsageError(
+        "X Y PHI: the configuration is not in contact (locate: " +
+        std::string(loc.classification.kind == ConfigClass::Free ? "free" : "in the obstacle") +
+        "); give one in a contact state");
+  return loc.state;
+}
+
 }  // namespace fineplan::cli

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "apps/cli/args.h"
 #include "cspace/topology.h"
 #include "states/observation.h"
 #include "states/operators.h"
@@ -43,5 +44,9 @@ class Engine {
   std::optional<StateModel> states_;
   std::optional<OperatorModel> operators_;
 };
+
+// The primary state at the nominal configuration c (as locate), which must be
+// inside the window; UsageError (exit 2) when c is free or in an obstacle.
+int contact_state(Engine& engine, const Configuration3& c);
 
 }  // namespace fineplan::cli

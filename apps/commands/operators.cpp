@@ -36,32 +36,27 @@ class Operators final : public Command {
   }
   int run() override {
     timeout_.arm();
-    for (const char* n : {"X", "Y", "PHI"})
-      require_positional(n[0] == 'X' ? config_.x : (n[0] == 'Y' ? config_.y : config_.phi), n);
+    require_positional(config_.x, "X");
+    require_positional(config_.y, "Y");
+    require_positional(config_.phi, "PHI");
     const Configuration3 c = configuration_arg(config_.x, config_.y, config_.phi);
     OutputPlan out;
     out.file(json_, "--json");
     out.file(svg_, "--svg");
     ContactModel model = load_model(task_.path);
     Engine engine(model);
-    check_in_window(model, c.phi, "PHI");
+    const int state = contact_state(engine, c);
     const Topology& topo = engine.topology();
-    const ConfigurationLocation loc = locate(model, topo, c.x, c.y, c.phi);
-    if (loc.state < 0)
-      throw UsageError(
-          "X Y PHI: the configuration is not in contact (locate: " +
-          std::string(loc.classification.kind == ConfigClass::Free ? "free" : "in the obstacle") +
-          "); give one in a contact state");
     const OperatorModel& ops = engine.operators();
-    set_activity("partitioning the directions of state " + std::to_string(loc.state));
-    const std::vector<SphereTriangle> tris = outcome_sphere(ops, loc.state, depth_);
-    const std::string json = operators_json(model, topo, loc.state, depth_, tris).dump(1) + "\n";
+    set_activity("partitioning the directions of state " + std::to_string(state));
+    const std::vector<SphereTriangle> tris = outcome_sphere(ops, state, depth_);
+    const std::string json = operators_json(model, topo, state, depth_, tris).dump(1) + "\n";
     if (!json_.empty()) out.put(json_, json);
-    if (!svg_.empty()) out.put(svg_, operators_svg(model, topo, loc.state, tris));
+    if (!svg_.empty()) out.put(svg_, operators_svg(model, topo, state, tris));
     out.commit();
     std::ostream& human = json_.empty() ? std::cerr : std::cout;
     if (json_.empty()) print_result(json);
-    human << operators_table(model, topo, loc.state, tris);
+    human << operators_table(model, topo, state, tris);
     std::string wrote = json_;
     if (!svg_.empty()) wrote += (wrote.empty() ? "" : ", ") + svg_;
     if (!wrote.empty()) human << "wrote: " << wrote << "\n";

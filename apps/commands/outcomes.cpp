@@ -58,16 +58,10 @@ class Outcomes final : public Command {
  private:
   static nlohmann::json answer(Engine& engine, const Command3& q) {
     const ContactModel& model = engine.model();
-    check_in_window(model, q.c.phi, "PHI");
+    const int state = contact_state(engine, q.c);
     const Topology& topo = engine.topology();
-    const ConfigurationLocation loc = locate(model, topo, q.c.x, q.c.y, q.c.phi);
-    if (loc.state < 0)
-      throw UsageError(
-          "X Y PHI: the configuration is not in contact (locate: " +
-          std::string(loc.classification.kind == ConfigClass::Free ? "free" : "in the obstacle") +
-          "); give one in a contact state");
     const OperatorModel& ops = engine.operators();
-    const fineplan::Outcomes o = ops.outcomes(loc.state, q.t, Phase::Two);
+    const fineplan::Outcomes o = ops.outcomes(state, q.t, Phase::Two);
     nlohmann::json list = nlohmann::json::array();
     if (o.self) list.push_back("self");
     if (o.free) list.push_back("free");
@@ -76,12 +70,12 @@ class Outcomes final : public Command {
           {{"state", id},
            {"contacts",
             contacts_json(model, topo.states.states[static_cast<std::size_t>(id)].contacts)}});
-    return {{"state",
-             {{"id", loc.state},
-              {"contacts",
-               contacts_json(model,
-                             topo.states.states[static_cast<std::size_t>(loc.state)].contacts)}}},
-            {"outcomes", std::move(list)}};
+    return {
+        {"state",
+         {{"id", state},
+          {"contacts",
+           contacts_json(model, topo.states.states[static_cast<std::size_t>(state)].contacts)}}},
+        {"outcomes", std::move(list)}};
   }
 
   TaskArg task_;
