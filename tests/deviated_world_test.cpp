@@ -12,13 +12,19 @@
 //   order; the same seed draws the same world;
 // * thesis Cor 5.3 (STATES.md S5) in deviated worlds: for every G-Nom
 //   adjacency of the primary states of a deviated task's topology, one
-//   contact set strictly contains the other.
+//   contact set strictly contains the other;
+// * Prop 5.1 under uncertainty (STATES.md S6): such an adjacency between two
+//   contact sets of nominal primary states is a possible contiguity of the
+//   nominal task: some states with those sets have realization pieces
+//   (states/reaction.h) whose orientations meet. The pairs that G-Nom does
+//   not join are counted as contiguous only under deviation.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <iostream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -30,6 +36,7 @@
 #include "kernel/certified.h"
 #include "kernel/task.h"
 #include "kernel/task_validate.h"
+#include "states/observation.h"
 #include "tests/support/deviated_world.h"
 #include "tests/support/fixtures.h"
 #include "tests/support/names.h"
@@ -339,15 +346,40 @@ TEST_P(DeviatedTopology, AdjacentStatesHaveNestedContactSets) {
   const Task task = with_tolerances(load_task(f.task.string()));
   const DeviationBounds b = deviation_bounds(task);
   std::set<std::vector<int>> nominal_sets;
+  // Prop 5.1: the nominal states by sorted contact set, their realization
+  // pieces, and the pairs of sets G-Nom joins.
+  std::map<std::vector<int>, std::vector<int>> nominal_states;
+  std::vector<std::vector<StatePiece>> pieces;
+  std::set<std::pair<std::vector<int>, std::vector<int>>> nominal_edges;
   {
     const ContactModel model(task);
     const Topology topo = topology(model);
+    const StateModel sm(model, topo);
     for (const PrimaryState& st : topo.states.states) {
       std::vector<int> c = st.contacts;
       std::sort(c.begin(), c.end());
       nominal_sets.insert(c);
+      nominal_states[c].push_back(st.id);
+      pieces.push_back(realization_pieces(topo, sm.cur(), st.id));
+    }
+    for (auto [ia, ib] : topo.states.graph.edges()) {
+      std::vector<int> a = topo.states.states[static_cast<std::size_t>(ia)].contacts;
+      std::vector<int> c = topo.states.states[static_cast<std::size_t>(ib)].contacts;
+      std::sort(a.begin(), a.end());
+      std::sort(c.begin(), c.end());
+      if (a.size() > c.size()) std::swap(a, c);
+      nominal_edges.insert({a, c});
     }
   }
+  auto possibly_contiguous = [&](const std::vector<int>& a, const std::vector<int>& c) {
+    for (int i : nominal_states.at(a))
+      for (int j : nominal_states.at(c))
+        for (const StatePiece& p : pieces[static_cast<std::size_t>(i)])
+          for (const StatePiece& q : pieces[static_cast<std::size_t>(j)])
+            if (ranges_overlap(p.range, q.range)) return true;
+    return false;
+  };
+  long contiguity_checked = 0, contiguity_deviation_only = 0;
 
   // World 0 is the nominal one. A deviated world's topology takes 1-2.5 s
   // (release) where the nominal one takes 0.02-0.2 s: its critical
@@ -386,6 +418,16 @@ TEST_P(DeviatedTopology, AdjacentStatesHaveNestedContactSets) {
       const bool ok = a.size() < c.size() && std::includes(c.begin(), c.end(), a.begin(), a.end());
       if (ok) {
         ++nested;
+        if (nominal_sets.count(a) && nominal_sets.count(c)) {
+          ++contiguity_checked;
+          if (!nominal_edges.count({a, c})) ++contiguity_deviation_only;
+          EXPECT_TRUE(possibly_contiguous(a, c))
+              << f.name << " world " << k << ": adjacent "
+              << testing::PrintToString(testing_support::contact_names(model, a)) << " ~ "
+              << testing::PrintToString(testing_support::contact_names(model, c))
+              << " but no realization pieces of those sets meet (Prop 5.1, S6)\n"
+              << deviation_string(task, d);
+        }
         continue;
       }
       const auto& sa = ps.states[static_cast<std::size_t>(ia)];
@@ -406,11 +448,15 @@ TEST_P(DeviatedTopology, AdjacentStatesHaveNestedContactSets) {
   RecordProperty("worlds", n_worlds);
   RecordProperty("gnom_edges", static_cast<int>(edges));
   RecordProperty("nested", static_cast<int>(nested));
+  RecordProperty("contiguity_checked", static_cast<int>(contiguity_checked));
+  RecordProperty("contiguity_deviation_only", static_cast<int>(contiguity_deviation_only));
   std::cout << "[ cor 5.3  ] " << f.name << ": " << n_worlds << " worlds (the nominal one first; "
             << world_events.str() << " critical orientations), " << states << " primary states ("
             << deviation_only << " with a contact set no nominal state has), " << edges
-            << " G-Nom edges, " << nested << " strictly nested; " << seconds << " s (topologies "
-            << world_seconds.str() << " s)\n";
+            << " G-Nom edges, " << nested << " strictly nested; " << contiguity_checked
+            << " between nominal contact sets possibly contiguous (" << contiguity_deviation_only
+            << " not joined by the nominal G-Nom: contiguous only under deviation); " << seconds
+            << " s (topologies " << world_seconds.str() << " s)\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, DeviatedTopology, ::testing::ValuesIn(cor53_fixtures()),
