@@ -193,11 +193,13 @@ Extreme lp_extreme(const std::vector<Vec3>& a, const std::vector<Vec3>& b, const
   std::vector<Rational> x;
   for (auto it = sol.variable_values_begin(); it != sol.variable_values_end(); ++it)
     x.push_back(rational(*it));
-  x.resize(static_cast<std::size_t>(sb + dim), Rational(0));
+  const int nvars = sb + dim;
+  x.resize(static_cast<std::size_t>(nvars), Rational(0));
   out.at = {Rational(0), Rational(0), Rational(0)};
   for (int i = 0; i < dim; ++i) {
     const auto ui = static_cast<std::size_t>(i);
-    Rational p = x[static_cast<std::size_t>(sa + i)] / Rational(scale[ui]);
+    const int si = sa + i;
+    Rational p = x[static_cast<std::size_t>(si)] / Rational(scale[ui]);
     for (int j = 0; j < na; ++j)
       p += a[static_cast<std::size_t>(j)][ui] * x[static_cast<std::size_t>(j)];
     out.at[ui] = p;
