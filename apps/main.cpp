@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <string>
 
 #include "apps/cli/args.h"
 #include "apps/cli/command.h"
@@ -37,9 +38,8 @@ int main(int argc, char** argv) {
       for (auto [sub, c] : subs)
         if (*sub) {
           if (c->exact_only() && !cli::Policy::exact)
-            throw cli::UsageError(
-                "locate, range, uncertainty, member, partition and motion are queries of "
-                "the exact build; use 'fineplan'");
+            throw cli::UsageError(std::string(c->name()) +
+                                  " is a query of the exact build; use 'fineplan'");
           return c->run();
         }
     } catch (const CLI::CallForHelp& e) {

@@ -14,6 +14,9 @@
 //                  midpoints at the cells' samples) with a reaction of each
 //                  contact's friction cone scaled past the threshold (half of
 //                  them), or with no force (a quarter), or pulled (a quarter).
+//   estimate_float/NAME  the float build (StateModel::estimate_float) on the
+//                  same observations, and how many of its 512 answers differ
+//                  from the exact ones (counter float_wrong_of_512);
 //   operators/NAME the operator sets of every state (OperatorModel) from the
 //                  StateModel's CUr envelopes;
 //   outcomes/NAME  one OperatorModel::outcomes in phase 2 (with velocity
@@ -22,7 +25,7 @@
 //                  [-3, 3].
 // Fixtures: block_corner (its own tolerances) and every corpus task that is
 // not a long one, with the default task's tolerances where it has none. The
-// float build of the states does not exist yet. Queries from a
+// float build covers the estimator only (its sets are built exactly). Queries from a
 // std::mt19937_64 with seed 42.
 #include <benchmark/benchmark.h>
 
@@ -110,6 +113,28 @@ void register_all() {
       }
       st.counters["candidates"] =
           static_cast<double>(candidates) / static_cast<double>(st.iterations());
+    })->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("estimate_float/" + f.name).c_str(), [sm,
+                                                                        qs](benchmark::State& st) {
+      std::size_t i = 0, candidates = 0;
+      for (auto _ : st) {
+        const Query& q = (*qs)[i++ % qs->size()];
+        candidates += sm->estimate_float(q.x, q.y, q.phi, q.g).candidates.size();
+      }
+      st.counters["candidates"] =
+          static_cast<double>(candidates) / static_cast<double>(st.iterations());
+      // The float build's answers that differ from the exact ones, over
+      // the 512 observations (outside the clock's loop).
+      long wrong = 0;
+      for (const Query& q : *qs) {
+        const auto e = sm->estimate(q.x, q.y, q.phi, q.g);
+        const auto f = sm->estimate_float(q.x, q.y, q.phi, q.g);
+        wrong += e.candidates != f.candidates || e.significant != f.significant ||
+                         e.free_possible != f.free_possible
+                     ? 1
+                     : 0;
+      }
+      st.counters["float_wrong_of_512"] = static_cast<double>(wrong);
     })->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("operators/" + f.name).c_str(),
                                  [model, topo, sm](benchmark::State& st) {

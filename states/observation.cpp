@@ -1,12 +1,40 @@
 #include "states/observation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <numbers>
+
+#include "cspace/classify.h"
+#include "cspace/policy.h"
 
 #include "uncertainty/partition.h"
 #include "uncertainty/position.h"
 
 namespace fineplan {
+
+namespace {
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+
+double turn_angle(const Turn& t) {
+  return 2 * std::atan2(t.u.get_d(), t.w.get_d());
+}
+
+// The counter-clockwise angle from a to b in [0, 2 pi).
+double ccw_extent(double a, double b) {
+  double e = std::fmod(b - a, kTwoPi);
+  if (e < 0) e += kTwoPi;
+  return e;
+}
+
+// Do the arcs [a, a + ea] and [b, b + eb] meet (extent < 0: the circle)?
+bool arcs_meet(double a, double ea, double b, double eb) {
+  if (ea < 0 || eb < 0) return true;
+  return ccw_extent(a, b) <= ea || ccw_extent(b, a) <= eb;
+}
+
+}  // namespace
 
 bool ForceDomain::contains(const Vec3& g) const {
   return std::all_of(halfspaces.begin(), halfspaces.end(),
@@ -75,6 +103,26 @@ StateModel::StateModel(const ContactModel& model, const Topology& topo)
     for (const ReactionPiece& rp : o.reaction) o.force.push_back(force_domain(rp.cone, force_));
     states_.push_back(std::move(o));
   }
+  // The float build's copies.
+  float_tau_r_ = 2 * std::atan(tau_r_.get_d());
+  for (const ObservableState& o : states_) {
+    std::vector<FloatPiece> pieces;
+    for (std::size_t i = 0; i < o.reaction.size(); ++i) {
+      const TurnRange& r = o.reaction[i].piece.range;
+      FloatPiece fp;
+      if (r.whole) {
+        fp.extent = -1;
+      } else {
+        fp.from = turn_angle(r.from);
+        fp.extent = ccw_extent(fp.from, turn_angle(r.to));
+      }
+      for (const ForceDomain::HalfSpace& h : o.force[i].halfspaces)
+        fp.halfspaces.push_back(
+            {h.normal[0].get_d(), h.normal[1].get_d(), h.normal[2].get_d(), h.offset.get_d()});
+      pieces.push_back(std::move(fp));
+    }
+    float_pieces_.push_back(std::move(pieces));
+  }
 }
 
 bool StateModel::config_observable(int state, const Rational& x, const Rational& y,
@@ -114,6 +162,49 @@ StateModel::Estimate StateModel::estimate(const Rational& x, const Rational& y,
   bool zero_possible = true;
   for (std::size_t i = 0; i < 3; ++i) zero_possible = zero_possible && abs(g[i]) <= eps[i];
   out.free_possible = zero_possible && part.part != Part::CiI;
+  return out;
+}
+
+StateModel::Estimate StateModel::estimate_float(const Rational& x, const Rational& y,
+                                                const Orientation& phi, const Vec3& g) const {
+  const double xd = x.get_d(), yd = y.get_d();
+  const double phid = turn_angle(Turn::of(phi));
+  const double g0 = g[0].get_d(), g1 = g[1].get_d(), g2 = g[2].get_d();
+  const Task& task = model_.task();
+  const double hf = task.uncertainty.force_threshold[0].get_d();
+  const double htau = task.uncertainty.force_threshold[1].get_d();
+  Estimate out;
+  out.significant = g0 * g0 + g1 * g1 > hf * hf || std::abs(g2) * task.rho.get_d() > htau;
+  std::vector<char> held(model_.contacts().size(), 0);
+  bool any = false;
+  for (const ContactEnvelope& e : cu_.contacts)
+    if (envelope_contains_float(model_, e, xd, yd, phid)) {
+      held[static_cast<std::size_t>(e.contact)] = 1;
+      any = true;
+    }
+  const double window_from = phid - float_tau_r_, window_extent = 2 * float_tau_r_;
+  for (const ObservableState& s : states_) {
+    const bool dc = std::all_of(s.contacts.begin(), s.contacts.end(),
+                                [&](int h) { return held[static_cast<std::size_t>(h)] != 0; });
+    if (!dc) continue;
+    if (out.significant) {
+      bool dg = false;
+      for (const FloatPiece& p : float_pieces_[static_cast<std::size_t>(s.state)]) {
+        if (!arcs_meet(window_from, window_extent, p.from, p.extent)) continue;
+        dg = std::all_of(p.halfspaces.begin(), p.halfspaces.end(),
+                         [&](const auto& h) { return h[0] * g0 + h[1] * g1 + h[2] * g2 <= h[3]; });
+        if (dg) break;
+      }
+      if (!dg) continue;
+    }
+    out.candidates.push_back(s.state);
+  }
+  const bool zero_possible = std::abs(g0) <= force_.eps_fx.get_d() &&
+                             std::abs(g1) <= force_.eps_fy.get_d() &&
+                             std::abs(g2) <= force_.eps_ftau.get_d();
+  const bool inside =
+      !any && classify<FloatPolicy>(model_, x, y, phi).kind == ConfigClass::Obstacle;
+  out.free_possible = zero_possible && !inside;
   return out;
 }
 

@@ -21,6 +21,7 @@
 // edges, A17). tests/observation_test.cpp checks it against an LP.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -98,6 +99,16 @@ class StateModel {
   Estimate estimate(const Rational& x, const Rational& y, const Orientation& phi,
                     const Vec3& g) const;
 
+  // The float build of estimate (DESIGN §9): the same sets (built exactly)
+  // and the same tests, every one in double with no tolerance: CU by
+  // envelope_contains_float, the observation window and the pieces' ranges by
+  // their angles, DG by its half-spaces rounded to double, the threshold and
+  // the zero box in double, the nominal class by classify<FloatPolicy>. For
+  // the benchmarks and the count of its disagreements (tests/observation_test)
+  // only; `estimate` is the answer.
+  Estimate estimate_float(const Rational& x, const Rational& y, const Orientation& phi,
+                          const Vec3& g) const;
+
  private:
   const ContactModel& model_;
   const Topology& topo_;
@@ -105,6 +116,15 @@ class StateModel {
   ForceUncertainty force_;
   Rational tau_r_;  // >= tan(eps_phi_r / 2)
   std::vector<ObservableState> states_;
+  // estimate_float's data: per state and piece, the range's angles (from,
+  // counter-clockwise extent; extent < 0 for the whole circle) and the
+  // half-spaces (a_x, a_y, a_tau, offset) in double.
+  struct FloatPiece {
+    double from = 0, extent = 0;
+    std::vector<std::array<double, 4>> halfspaces;
+  };
+  std::vector<std::vector<FloatPiece>> float_pieces_;
+  double float_tau_r_ = 0;  // 2 atan(tau_r), radians
 };
 
 }  // namespace fineplan

@@ -332,6 +332,22 @@ TEST(Cli, EstimateAtTheGoalAndInABatch) {
   Outcome bad = run("fineplan", "estimate default 50 25 0 0 5 1x");
   EXPECT_EQ(bad.status, 2) << bad.out;
   EXPECT_NE(bad.out.find("TAU"), std::string::npos) << bad.out;
+  // The float build answers the same here, and says it is the float build.
+  Outcome flt = run_json("fineplan-float", "estimate default --batch " + (d / "q.txt").string());
+  ASSERT_EQ(flt.status, 0) << flt.out;
+  std::istringstream float_lines(flt.out);
+  for (const nlohmann::json* exact : {&j, &pull, &none}) {
+    std::string line;
+    std::getline(float_lines, line);
+    nlohmann::json f = nlohmann::json::parse(line);
+    EXPECT_EQ(f["arithmetic"], "float");
+    f.erase("arithmetic");
+    EXPECT_EQ(f, *exact);
+  }
+  Outcome exact_only = run("fineplan-float", "outcomes default 50 25 0 1 1 0");
+  EXPECT_EQ(exact_only.status, 2) << exact_only.out;
+  EXPECT_NE(exact_only.out.find("outcomes is a query of the exact build"), std::string::npos)
+      << exact_only.out;
   fs::remove_all(d);
 }
 

@@ -20,7 +20,9 @@
 #include <CGAL/QP_models.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <random>
 #include <set>
 #include <string>
@@ -137,6 +139,10 @@ using testing_support::orientation_of;
 struct Counts {
   long draws = 0, real_contacts = 0, significant = 0, found = 0, misses = 0, complementary = 0;
   long candidates = 0;  // summed sizes of the candidate sets
+  // The float build (StateModel::estimate_float) on the same observations:
+  // candidate sets that differ (a state missing, a state extra), and
+  // different significance or free_possible answers.
+  long float_differ = 0, float_missing = 0, float_extra = 0, float_flags = 0;
 };
 
 class Estimate : public ::testing::TestWithParam<Fixture> {};
@@ -219,6 +225,19 @@ TEST_P(Estimate, TheRealContactSetIsAmongTheCandidates) {
       if (!in_window(task, phi_o)) continue;
       const auto est = states.estimate(p.x + dp.x, p.y + dp.y, phi_o, g_o);
       ASSERT_TRUE(est.significant);
+      {
+        const auto fl = states.estimate_float(p.x + dp.x, p.y + dp.y, phi_o, g_o);
+        std::vector<int> missing, extra;
+        std::set_difference(est.candidates.begin(), est.candidates.end(), fl.candidates.begin(),
+                            fl.candidates.end(), std::back_inserter(missing));
+        std::set_difference(fl.candidates.begin(), fl.candidates.end(), est.candidates.begin(),
+                            est.candidates.end(), std::back_inserter(extra));
+        n.float_differ += missing.empty() && extra.empty() ? 0 : 1;
+        n.float_missing += static_cast<long>(missing.size());
+        n.float_extra += static_cast<long>(extra.size());
+        n.float_flags +=
+            fl.significant != est.significant || fl.free_possible != est.free_possible ? 1 : 0;
+      }
       ++n.significant;
       n.candidates += static_cast<long>(est.candidates.size());
       if (!primary_sets.count(real_class.contacts)) {
@@ -261,6 +280,16 @@ TEST_P(Estimate, TheRealContactSetIsAmongTheCandidates) {
                     : 0.0)
             << " candidates), " << n.misses << " misses, " << n.complementary
             << " real contact sets of no primary state (complementary, not built yet)\n";
+  std::cout << "[ estimate ] " << GetParam().name << ": float build: " << n.float_differ << " of "
+            << n.significant << " candidate sets differ (" << n.float_missing << " states missing, "
+            << n.float_extra << " extra), " << n.float_flags << " other answers differ\n";
+  RecordProperty("float_differ", static_cast<int>(n.float_differ));
+  RecordProperty("float_missing", static_cast<int>(n.float_missing));
+  RecordProperty("float_extra", static_cast<int>(n.float_extra));
+  // Generic geometry: the float build agrees on every observation drawn.
+  if (GetParam().name == "block_corner") {
+    EXPECT_EQ(n.float_differ + n.float_flags, 0);
+  }
   EXPECT_EQ(n.misses, 0);
   EXPECT_GT(n.found, 0);
 }

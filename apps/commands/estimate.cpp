@@ -25,7 +25,9 @@ class Estimate final : public Command {
   const char* help() const override {
     return "the states in which an observed configuration and sensed force can occur";
   }
-  bool exact_only() const override { return true; }
+  // fineplan-float answers with StateModel::estimate_float (its sets built
+  // exactly, every test in double) and says so: "arithmetic": "float".
+  bool exact_only() const override { return false; }
   void declare(CLI::App& sub) override {
     task_.declare(sub);
     config_.declare(sub, "X", "Y", "PHI", "observed x (mm), exact: 12.5, -7/3", "observed y (mm)",
@@ -56,7 +58,8 @@ class Estimate final : public Command {
     check_in_window(model, o.c.phi, "PHI");
     const StateModel& states = engine.states();
     const Vec3 g{o.fx, o.fy, o.tau / model.task().rho};
-    const StateModel::Estimate e = states.estimate(o.c.x, o.c.y, o.c.phi, g);
+    const StateModel::Estimate e = Policy::exact ? states.estimate(o.c.x, o.c.y, o.c.phi, g)
+                                                 : states.estimate_float(o.c.x, o.c.y, o.c.phi, g);
     nlohmann::json candidates = nlohmann::json::array();
     for (int id : e.candidates)
       candidates.push_back(
@@ -64,10 +67,12 @@ class Estimate final : public Command {
            {"contacts",
             contacts_json(model, states.states()[static_cast<std::size_t>(id)].contacts)},
            {"kind", "primary"}});
-    return {{"significant", e.significant},
-            {"candidates", std::move(candidates)},
-            {"free_possible", e.free_possible},
-            {"orientation", orientation_json(o.c.phi)}};
+    nlohmann::json out = {{"significant", e.significant},
+                          {"candidates", std::move(candidates)},
+                          {"free_possible", e.free_possible},
+                          {"orientation", orientation_json(o.c.phi)}};
+    if (!Policy::exact) out["arithmetic"] = "float";
+    return out;
   }
 
   TaskArg task_;
