@@ -22,10 +22,13 @@
 //   outcomes/NAME  one OperatorModel::outcomes in phase 2 (with velocity
 //                  uncertainty), over 512 (state, direction) pairs: every
 //                  state in turn, directions with integer components in
-//                  [-3, 3].
+//                  [-3, 3];
+//   outcomes_float/NAME  the float build (OperatorModel::outcomes_float) on
+//                  the same pairs, and how many of its 512 answers differ.
 // Fixtures: block_corner (its own tolerances) and every corpus task that is
 // not a long one, with the default task's tolerances where it has none. The
-// float build covers the estimator only (its sets are built exactly). Queries from a
+// float build covers the queries (estimate, outcomes; their sets are built
+// exactly). Queries from a
 // std::mt19937_64 with seed 42.
 #include <benchmark/benchmark.h>
 
@@ -146,25 +149,43 @@ void register_all() {
         ->Unit(benchmark::kMillisecond)
         ->Iterations(1);
     auto ops = std::make_shared<OperatorModel>(*model, *topo, sm->cur());  // built lazily
-    benchmark::RegisterBenchmark(("outcomes/" + f.name).c_str(), [ops](benchmark::State& st) {
+    // The same 512 (state, direction) pairs for outcomes and its float build.
+    auto oq = std::make_shared<std::vector<std::pair<int, Vec3>>>();
+    {
       std::mt19937_64 rng(42);
       std::uniform_int_distribution<long> d(-3, 3);
-      std::vector<std::pair<int, Vec3>> qs;
       const int n = ops->size();
-      while (qs.size() < 512) {
+      while (oq->size() < 512) {
         const Vec3 t{Rational(d(rng)), Rational(d(rng)), Rational(d(rng))};
         if (sgn(t[0]) == 0 && sgn(t[1]) == 0 && sgn(t[2]) == 0) continue;
-        qs.emplace_back(static_cast<int>(qs.size()) % n, t);
+        oq->emplace_back(static_cast<int>(oq->size()) % n, t);
       }
-      ops->stats();  // every state's sets built before the clock runs
-      std::size_t i = 0, listed = 0;
-      for (auto _ : st) {
-        const auto& q = qs[i++ % qs.size()];
-        const Outcomes o = ops->outcomes(q.first, q.second, Phase::Two);
-        listed += o.states.size() + (o.self ? 1 : 0) + (o.free ? 1 : 0);
-      }
-      st.counters["outcomes"] = static_cast<double>(listed) / static_cast<double>(st.iterations());
-    })->Unit(benchmark::kMicrosecond);
+    }
+    for (const bool exact : {true, false}) {
+      const std::string family = exact ? "outcomes/" : "outcomes_float/";
+      benchmark::RegisterBenchmark((family + f.name).c_str(), [ops, oq,
+                                                               exact](benchmark::State& st) {
+        ops->stats();  // every state's sets built before the clock runs
+        for (const auto& q : *oq) ops->outcomes_float(q.first, q.second, Phase::Two);
+        std::size_t i = 0, listed = 0;
+        for (auto _ : st) {
+          const auto& q = (*oq)[i++ % oq->size()];
+          const Outcomes o = exact ? ops->outcomes(q.first, q.second, Phase::Two)
+                                   : ops->outcomes_float(q.first, q.second, Phase::Two);
+          listed += o.states.size() + (o.self ? 1 : 0) + (o.free ? 1 : 0);
+        }
+        st.counters["outcomes"] =
+            static_cast<double>(listed) / static_cast<double>(st.iterations());
+        if (exact) return;
+        long wrong = 0;  // of the 512, outside the clock's loop
+        for (const auto& q : *oq) {
+          const Outcomes e = ops->outcomes(q.first, q.second, Phase::Two);
+          const Outcomes o = ops->outcomes_float(q.first, q.second, Phase::Two);
+          wrong += e.self != o.self || e.free != o.free || e.states != o.states ? 1 : 0;
+        }
+        st.counters["float_wrong_of_512"] = static_cast<double>(wrong);
+      })->Unit(benchmark::kMicrosecond);
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 #include "states/operators.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 #include "kernel/certified.h"
@@ -208,7 +209,10 @@ OperatorModel::OperatorModel(const ContactModel& model, const Topology& topo, co
       velocity_(velocity_uncertainty(model.task())),
       reaction_(reaction_uncertainty(model.task())),
       built_(topo.states.states.size()),
-      joined_(topo.states.states.size(), 0) {}
+      joined_(topo.states.states.size(), 0),
+      float_built_(topo.states.states.size()) {}
+
+OperatorModel::~OperatorModel() = default;
 
 int OperatorModel::size() const {
   return static_cast<int>(built_.size());
@@ -337,6 +341,141 @@ Outcomes OperatorModel::outcomes(int id, const Vec3& t, Phase phase) const {
   for (const Transition& tr : state(id).transitions)
     if (moves(tr, t, phase) && (out.states.empty() || out.states.back() != tr.to))
       out.states.push_back(tr.to);
+  return out;
+}
+
+// ---------------------------------------------------------------------------
+// The float build of outcomes.
+
+namespace {
+
+using D3 = std::array<double, 3>;
+
+struct FloatCone {
+  std::vector<D3> generators, normals;
+  bool whole = false;
+};
+
+D3 to_d(const Vec3& v) {
+  return {v[0].get_d(), v[1].get_d(), v[2].get_d()};
+}
+
+FloatCone to_float(const Cone& c) {
+  FloatCone f;
+  f.whole = c.is_whole_space();
+  for (const Vec3& g : c.generators()) f.generators.push_back(to_d(g));
+  for (const Vec3& a : c.normals()) f.normals.push_back(to_d(a));
+  return f;
+}
+
+double dot_d(const D3& a, const D3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+bool contains_d(const FloatCone& c, const D3& x) {
+  return std::all_of(c.normals.begin(), c.normals.end(),
+                     [&](const D3& a) { return dot_d(a, x) >= 0; });
+}
+
+double p_norm_d(const D3& p2, const D3& e) {
+  return std::sqrt(p2[0] * e[0] * e[0] + p2[1] * e[1] * e[1] + p2[2] * e[2] * e[2]);
+}
+
+bool some_positive_d(const FloatCone& c, const D3& t, Phase phase, const D3& p2) {
+  const double tn = std::sqrt(dot_d(t, t));
+  return std::any_of(c.generators.begin(), c.generators.end(), [&](const D3& e) {
+    const double a = dot_d(t, e);
+    return phase == Phase::One ? a > 0 : a + tn * p_norm_d(p2, e) > 0;
+  });
+}
+
+// some_velocity_balanced in double.
+bool balanced_d(const FloatCone& k, const D3& t, const D3& p2) {
+  const D3 s{-t[0], -t[1], -t[2]};
+  if (contains_d(k, s)) return true;
+  const double tt = dot_d(t, t);
+  if (p2[0] == 0 || p2[1] == 0 || p2[2] == 0) {
+    return std::none_of(k.normals.begin(), k.normals.end(), [&](const D3& a) {
+      return dot_d(a, t) - std::sqrt(tt) * p_norm_d(p2, a) > 0;
+    });
+  }
+  auto m_dot = [&](const D3& a, const D3& b) {
+    return a[0] * b[0] / p2[0] + a[1] * b[1] / p2[1] + a[2] * b[2] / p2[2];
+  };
+  auto minv_dot = [&](const D3& a, const D3& b) {
+    return a[0] * b[0] * p2[0] + a[1] * b[1] * p2[1] + a[2] * b[2] * p2[2];
+  };
+  const double ss = m_dot(s, s);
+  if (ss <= tt) return true;
+  for (const D3& g : k.generators) {
+    const double gs = m_dot(g, s);
+    if (gs <= 0) continue;
+    if (ss - gs * gs / m_dot(g, g) <= tt) return true;
+  }
+  for (const D3& a : k.normals) {
+    const double as = dot_d(a, s), aa = minv_dot(a, a);
+    if (as * as / aa > tt) continue;
+    const double step = as / aa;
+    const D3 w{s[0] - step * a[0] * p2[0], s[1] - step * a[1] * p2[1], s[2] - step * a[2] * p2[2]};
+    if (contains_d(k, w)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+struct OperatorModel::FloatState {
+  struct Piece {
+    FloatCone reaction;
+    std::vector<std::optional<FloatCone>> normals;
+  };
+  struct Move {
+    int to = -1;
+    bool whole = false;
+    FloatCone generators;
+  };
+  std::vector<Piece> pieces;
+  std::vector<Move> moves;
+};
+
+const OperatorModel::FloatState& OperatorModel::float_state(int id) const {
+  std::unique_ptr<FloatState>& slot = float_built_[static_cast<std::size_t>(id)];
+  if (slot) return *slot;
+  const StateOperators& so = state(id);
+  auto fs = std::make_unique<FloatState>();
+  for (const OperatorPiece& p : so.pieces) {
+    FloatState::Piece fp;
+    fp.reaction = to_float(p.reaction);
+    for (const std::optional<Cone>& n : p.normals)
+      fp.normals.push_back(n ? std::optional<FloatCone>(to_float(*n)) : std::nullopt);
+    fs->pieces.push_back(std::move(fp));
+  }
+  for (const Transition& tr : so.transitions)
+    fs->moves.push_back({tr.to, tr.whole, tr.whole ? FloatCone{} : to_float(tr.generators)});
+  slot = std::move(fs);
+  return *slot;
+}
+
+Outcomes OperatorModel::outcomes_float(int id, const Vec3& t, Phase phase) const {
+  const FloatState& fs = float_state(id);
+  const D3 td = to_d(t);
+  const double px = velocity_.p_x.get_d(), py = velocity_.p_y.get_d(), pq = velocity_.p_q.get_d();
+  const D3 p2{px * px, py * py, pq * pq};
+  Outcomes out;
+  for (const FloatState::Piece& p : fs.pieces) {
+    if (!out.self)
+      out.self = p.reaction.whole ||
+                 (phase == Phase::One ? contains_d(p.reaction, {-td[0], -td[1], -td[2]})
+                                      : balanced_d(p.reaction, td, p2));
+    if (!out.free)
+      out.free = std::all_of(p.normals.begin(), p.normals.end(), [&](const auto& n) {
+        return !n || some_positive_d(*n, td, phase, p2);
+      });
+  }
+  for (const FloatState::Move& m : fs.moves)
+    if ((m.whole || some_positive_d(m.generators, td, phase, p2)) &&
+        (out.states.empty() || out.states.back() != m.to))
+      out.states.push_back(m.to);
   return out;
 }
 

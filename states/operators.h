@@ -55,6 +55,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -126,6 +127,16 @@ class OperatorModel {
   bool frees(int id, const Vec3& t, Phase phase) const;
   bool moves(const Transition& tr, const Vec3& t, Phase phase) const;
   Outcomes outcomes(int id, const Vec3& t, Phase phase) const;
+  // The float build of outcomes (DESIGN §9): the same sets (built exactly,
+  // then rounded to double once per state) and the same tests in double with
+  // no tolerance (cone membership by the facets, some_velocity_balanced's
+  // candidates, the phase-2 terms with std::sqrt). For the benchmarks and
+  // the count of its disagreements (tests/operators_test) only.
+  Outcomes outcomes_float(int id, const Vec3& t, Phase phase) const;
+
+  OperatorModel(const OperatorModel&) = delete;
+  OperatorModel& operator=(const OperatorModel&) = delete;
+  ~OperatorModel();
 
   struct Stats {
     long pieces = 0, transitions = 0, degenerate = 0;
@@ -145,6 +156,9 @@ class OperatorModel {
   mutable std::vector<std::optional<StateOperators>> built_;
   mutable std::vector<char> joined_;
   mutable Stats stats_;
+  struct FloatState;  // outcomes_float's copy of a state's sets
+  const FloatState& float_state(int id) const;
+  mutable std::vector<std::unique_ptr<FloatState>> float_built_;
 };
 
 // The sphere of directions of one state partitioned by possible outcomes

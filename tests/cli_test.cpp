@@ -344,9 +344,9 @@ TEST(Cli, EstimateAtTheGoalAndInABatch) {
     f.erase("arithmetic");
     EXPECT_EQ(f, *exact);
   }
-  Outcome exact_only = run("fineplan-float", "outcomes default 50 25 0 1 1 0");
+  Outcome exact_only = run("fineplan-float", "operators default 50 25 0");
   EXPECT_EQ(exact_only.status, 2) << exact_only.out;
-  EXPECT_NE(exact_only.out.find("outcomes is a query of the exact build"), std::string::npos)
+  EXPECT_NE(exact_only.out.find("operators is a query of the exact build"), std::string::npos)
       << exact_only.out;
   fs::remove_all(d);
 }
@@ -404,6 +404,18 @@ TEST(Cli, OutcomesAtTheGoalAndInABatch) {
   Outcome bad = run("fineplan", "outcomes default 50 25 0 1 0 q");
   EXPECT_EQ(bad.status, 2) << bad.out;
   EXPECT_NE(bad.out.find("TQ"), std::string::npos) << bad.out;
+  // The float build answers the same three, and says it is the float build.
+  Outcome flt = run_json("fineplan-float", "outcomes default --batch " + (d / "q.txt").string());
+  ASSERT_EQ(flt.status, 0) << flt.out;
+  std::istringstream float_lines(flt.out);
+  for (const nlohmann::json* exact : {&j, &pull, &slide}) {
+    std::string line;
+    std::getline(float_lines, line);
+    nlohmann::json f = nlohmann::json::parse(line);
+    EXPECT_EQ(f["arithmetic"], "float");
+    f.erase("arithmetic");
+    EXPECT_EQ(f, *exact);
+  }
   fs::remove_all(d);
 }
 

@@ -46,9 +46,9 @@ using testing_support::ParamName;
 using testing_support::Sampler;
 
 #ifdef FINEPLAN_SANITIZED
-constexpr int kWorlds = 2, kDrawsPerWorld = 30, kDirections = 6;
+constexpr int kWorlds = 2, kDrawsPerWorld = 30, kDirections = 6, kFloatGrid = 1, kFloatDepth = 2;
 #else
-constexpr int kWorlds = 8, kDrawsPerWorld = 100, kDirections = 12;
+constexpr int kWorlds = 8, kDrawsPerWorld = 100, kDirections = 12, kFloatGrid = 3, kFloatDepth = 3;
 #endif
 
 double radians(const Turn& t) {
@@ -194,6 +194,61 @@ TEST(OutcomeSphere, EveryDirectionOfATriangleHasItsOutcomesInTheLabel) {
   }
   // At the goal, pushing into the corner and pulling away differ.
   EXPECT_GE(labels.size(), 3U);
+}
+
+TEST(FloatBuild, OutcomesAgreeWithTheExactOnesOrAreCounted) {
+  // OperatorModel::outcomes_float (the float build) against outcomes on the
+  // default task's goal state and its contiguous states, both phases, every
+  // direction with integer components in [-3, 3] and the vertices of the
+  // outcome sphere's triangles of depth 3 ([-1, 1] and depth 2 under the
+  // sanitizers; exact, many on facets of the
+  // cones). Disagreements are counted and printed. Phase 1 on the integer
+  // directions must agree: its tests are signs of dot products of small
+  // integers with the cones' primitive integer vectors, exact in double
+  // while those stay below 2^50; phase 2 rounds square roots and quotients,
+  // and an exact tie (the ellipsoid E(t) touching a cone) can go either way.
+  const Task task = parse_task(default_task_text(), "default");
+  const ContactModel model(task);
+  const Topology topo = topology(model);
+  const StateModel states(model, topo);
+  const OperatorModel ops(model, topo, states.cur());
+  const int goal = locate(model, topo, Rational(50), Rational(25), Orientation::from_t(0)).state;
+  ASSERT_GE(goal, 0);
+  std::vector<int> ids{goal};
+  for (int n : topo.states.graph.neighbours(goal)) ids.push_back(n);
+  std::vector<Vec3> grid, sphere;
+  for (int x = -kFloatGrid; x <= kFloatGrid; ++x)
+    for (int y = -kFloatGrid; y <= kFloatGrid; ++y)
+      for (int q = -kFloatGrid; q <= kFloatGrid; ++q)
+        if (x != 0 || y != 0 || q != 0) grid.push_back({Rational(x), Rational(y), Rational(q)});
+  for (const SphereTriangle& t : outcome_sphere(ops, goal, kFloatDepth))
+    sphere.insert(sphere.end(), t.vertices.begin(), t.vertices.end());
+  long queries = 0;
+  long wrong[2][2] = {{0, 0}, {0, 0}};  // [phase][grid, sphere]
+  for (int id : ids)
+    for (Phase phase : {Phase::One, Phase::Two})
+      for (const auto* dirs : {&grid, &sphere})
+        for (const Vec3& t : *dirs) {
+          const Outcomes e = ops.outcomes(id, t, phase), f = ops.outcomes_float(id, t, phase);
+          ++queries;
+          if (e.self == f.self && e.free == f.free && e.states == f.states) continue;
+          const int ph = phase == Phase::One ? 0 : 1;
+          ++wrong[ph][dirs == &grid ? 0 : 1];
+          if (ph == 0 && dirs == &grid)
+            ADD_FAILURE() << "state " << id << ", t = " << to_string(t)
+                          << ", phase 1: the float build differs: self " << e.self << "/" << f.self
+                          << ", free " << e.free << "/" << f.free << ", states "
+                          << testing::PrintToString(e.states) << "/"
+                          << testing::PrintToString(f.states);
+        }
+  std::cout << "[ float    ] outcomes of " << ids.size() << " states: " << queries
+            << " queries; the float build differs in phase 1 on " << wrong[0][0]
+            << " integer directions and " << wrong[0][1] << " sphere vertices, in phase 2 on "
+            << wrong[1][0] << " and " << wrong[1][1] << "\n";
+  RecordProperty("queries", static_cast<int>(queries));
+  RecordProperty("phase2_wrong", static_cast<int>(wrong[1][0] + wrong[1][1]));
+  RecordProperty("sphere_wrong", static_cast<int>(wrong[0][1] + wrong[1][1]));
+  EXPECT_GT(queries, 500);
 }
 
 // ---------------------------------------------------------------------------

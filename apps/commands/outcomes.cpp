@@ -28,7 +28,9 @@ class Outcomes final : public Command {
   const char* help() const override {
     return "what a commanded direction can do from the state of a configuration";
   }
-  bool exact_only() const override { return true; }
+  // fineplan-float answers with OperatorModel::outcomes_float (the sets built
+  // exactly, every test in double) and says so: "arithmetic": "float".
+  bool exact_only() const override { return false; }
   void declare(CLI::App& sub) override {
     task_.declare(sub);
     config_.declare(sub, "X", "Y", "PHI", "nominal x (mm), exact: 12.5, -7/3", "nominal y (mm)",
@@ -61,7 +63,8 @@ class Outcomes final : public Command {
     const int state = contact_state(engine, q.c);
     const Topology& topo = engine.topology();
     const OperatorModel& ops = engine.operators();
-    const fineplan::Outcomes o = ops.outcomes(state, q.t, Phase::Two);
+    const fineplan::Outcomes o = Policy::exact ? ops.outcomes(state, q.t, Phase::Two)
+                                               : ops.outcomes_float(state, q.t, Phase::Two);
     nlohmann::json list = nlohmann::json::array();
     if (o.self) list.push_back("self");
     if (o.free) list.push_back("free");
@@ -70,12 +73,14 @@ class Outcomes final : public Command {
           {{"state", id},
            {"contacts",
             contacts_json(model, topo.states.states[static_cast<std::size_t>(id)].contacts)}});
-    return {
+    nlohmann::json out = {
         {"state",
          {{"id", state},
           {"contacts",
            contacts_json(model, topo.states.states[static_cast<std::size_t>(state)].contacts)}}},
         {"outcomes", std::move(list)}};
+    if (!Policy::exact) out["arithmetic"] = "float";
+    return out;
   }
 
   TaskArg task_;
