@@ -294,8 +294,12 @@ TEST_P(Estimate, TheRealContactSetIsAmongTheCandidates) {
   EXPECT_GT(n.found, 0);
 }
 
+// The small corpus fixtures and the S1 fixtures (figs 5.1-5.4, their own
+// uncertainty blocks).
 std::vector<Fixture> estimate_fixtures() {
-  return testing_support::split_long(testing_support::fixtures(), false);
+  std::vector<Fixture> all = testing_support::split_long(testing_support::fixtures(), false);
+  for (const Fixture& f : testing_support::s1_fixtures()) all.push_back(f);
+  return all;
 }
 INSTANTIATE_TEST_SUITE_P(Corpus, Estimate, ::testing::ValuesIn(estimate_fixtures()), ParamName());
 

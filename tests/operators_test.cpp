@@ -469,6 +469,7 @@ TEST_P(Operators, EveryRealOutcomeIsListed) {
 // Under the sanitizers (ten minutes for a corpus task): the default task only.
 std::vector<Fixture> operator_fixtures() {
   std::vector<Fixture> all = testing_support::split_long(testing_support::fixtures(), false);
+  for (const Fixture& f : testing_support::s1_fixtures()) all.push_back(f);
 #ifdef FINEPLAN_SANITIZED
   std::erase_if(all, [](const Fixture& f) { return f.name != "block_corner"; });
 #endif

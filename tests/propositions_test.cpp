@@ -1,5 +1,6 @@
 // The propositions of thesis chapter 5 on the computed domains (STATES.md S3,
-// S10, S11, S14; A13-A15), on every small fixture given tolerances:
+// S10, S11, S14; A13-A15), on every small fixture given tolerances and the
+// three S1 fixtures (tests/data/states/, their own tolerances):
 //
 // 1. Cor 5.5 (L2676): a primary state of order < 3 has a contiguous state
 //    (a G-Nom neighbour) with a strictly larger contact set of higher order.
@@ -308,6 +309,7 @@ TEST_P(Propositions, DeviatedWorldsSatisfyPropositions52To56) {
 
 std::vector<Fixture> proposition_fixtures() {
   std::vector<Fixture> all = testing_support::split_long(testing_support::fixtures(), false);
+  for (const Fixture& f : testing_support::s1_fixtures()) all.push_back(f);
 #ifdef FINEPLAN_SANITIZED
   std::erase_if(all, [](const Fixture& f) { return f.name != "block_corner"; });
 #endif

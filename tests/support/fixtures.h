@@ -67,6 +67,20 @@ std::vector<T> split_long(std::vector<T> all, bool on_demand) {
   return all;
 }
 
+// The fixtures of STATES.md S1 (thesis figs 5.1-5.4, tests/data/states/),
+// each with its own uncertainty block; sorted by name. Not in fixtures():
+// the suites of chapter 5 add them where they apply.
+inline std::vector<Fixture> s1_fixtures() {
+  std::vector<Fixture> out;
+  const std::filesystem::path dir = std::filesystem::path(FINEPLAN_TEST_DATA) / "states";
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().extension() == ".yaml")
+      out.push_back({entry.path().stem().string(), entry.path()});
+  std::sort(out.begin(), out.end(),
+            [](const Fixture& a, const Fixture& b) { return a.name < b.name; });
+  return out;
+}
+
 // Sorted by name.
 inline std::vector<Fixture> fixtures() {
   std::vector<Fixture> out;
