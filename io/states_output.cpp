@@ -210,4 +210,26 @@ std::string confusable_table(const ContactModel& model, const Topology& topo,
   return out.str();
 }
 
+nlohmann::json contiguity_json(const std::vector<Contiguity>& pairs) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Contiguity& c : pairs)
+    out.push_back({{"states", {c.lower, c.upper}}, {"nominal", c.nominal}});
+  return out;
+}
+
+std::string contiguity_table(const std::vector<Contiguity>& pairs) {
+  std::ostringstream out;
+  std::vector<const Contiguity*> deviation;
+  for (const Contiguity& c : pairs)
+    if (!c.nominal) deviation.push_back(&c);
+  out << "possibly contiguous pairs (Prop 5.1, S6): " << pairs.size() << ", "
+      << pairs.size() - deviation.size() << " joined in G-Nom, " << deviation.size()
+      << " only under deviation";
+  for (std::size_t k = 0; k < deviation.size() && k < 20; ++k)
+    out << (k == 0 ? ": " : ", ") << deviation[k]->lower << "-" << deviation[k]->upper;
+  if (deviation.size() > 20) out << ", ...";
+  out << "\n";
+  return out.str();
+}
+
 }  // namespace fineplan

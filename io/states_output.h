@@ -11,6 +11,7 @@
 #include "cspace/topology.h"
 #include "states/cone.h"
 #include "states/confusable.h"
+#include "states/contiguity.h"
 #include "states/observation.h"
 #include "states/reaction.h"
 
@@ -47,5 +48,14 @@ nlohmann::json confusable_json(const Confusable& confusable);
 // pair.
 std::string confusable_table(const ContactModel& model, const Topology& topo,
                              const Confusable& confusable);
+
+// The possibly contiguous pairs (STATES.md S6), for the "contiguity" key of
+// the states JSON: [{"states": [LOWER, UPPER], "nominal": B}], LOWER's contact
+// set strictly inside UPPER's, nominal when G-Nom joins them.
+nlohmann::json contiguity_json(const std::vector<Contiguity>& pairs);
+
+// One line for the table: the counts, and the pairs contiguous only under
+// deviation (at most 20 listed).
+std::string contiguity_table(const std::vector<Contiguity>& pairs);
 
 }  // namespace fineplan

@@ -283,8 +283,21 @@ TEST(Cli, StatesListsEveryPrimaryStateWithItsNominalReactionCones) {
     EXPECT_FALSE(inside(cone, {0, -1, 0})) << cone;
     EXPECT_TRUE(cone["pointed"].get<bool>());
   }
+  // Possible contiguity: the nominal pairs are G-Nom's edges (cspace's
+  // "adjacency"), each with the smaller contact set first.
+  std::set<std::pair<int, int>> adjacency, nominal;
+  for (const auto& e : topo["adjacency"])
+    adjacency.insert(std::minmax(e[0].get<int>(), e[1].get<int>()));
+  for (const auto& p : j["contiguity"]) {
+    const int lo = p["states"][0].get<int>(), up = p["states"][1].get<int>();
+    EXPECT_LT(j["states"][static_cast<std::size_t>(lo)]["contacts"].size(),
+              j["states"][static_cast<std::size_t>(up)]["contacts"].size());
+    if (p["nominal"].get<bool>()) nominal.insert(std::minmax(lo, up));
+  }
+  EXPECT_EQ(nominal, adjacency);
   Outcome table = run("fineplan", "states default --json /dev/null");
   EXPECT_NE(table.out.find("DGr_n"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("possibly contiguous pairs"), std::string::npos) << table.out;
   fs::path d = temp_dir();
   write(d / "bad.yaml", kClockwise);
   Outcome bad =

@@ -36,6 +36,7 @@
 #include "kernel/certified.h"
 #include "kernel/task.h"
 #include "kernel/task_validate.h"
+#include "states/contiguity.h"
 #include "states/observation.h"
 #include "tests/support/deviated_world.h"
 #include "tests/support/fixtures.h"
@@ -351,6 +352,7 @@ TEST_P(DeviatedTopology, AdjacentStatesHaveNestedContactSets) {
   std::map<std::vector<int>, std::vector<int>> nominal_states;
   std::vector<std::vector<StatePiece>> pieces;
   std::set<std::pair<std::vector<int>, std::vector<int>>> nominal_edges;
+  std::set<std::pair<std::vector<int>, std::vector<int>>> listed;  // possible_contiguity
   {
     const ContactModel model(task);
     const Topology topo = topology(model);
@@ -361,6 +363,13 @@ TEST_P(DeviatedTopology, AdjacentStatesHaveNestedContactSets) {
       nominal_sets.insert(c);
       nominal_states[c].push_back(st.id);
       pieces.push_back(realization_pieces(topo, sm.cur(), st.id));
+    }
+    for (const Contiguity& pc : possible_contiguity(sm)) {
+      std::vector<int> a = topo.states.states[static_cast<std::size_t>(pc.lower)].contacts;
+      std::vector<int> c = topo.states.states[static_cast<std::size_t>(pc.upper)].contacts;
+      std::sort(a.begin(), a.end());
+      std::sort(c.begin(), c.end());
+      listed.insert({a, c});
     }
     for (auto [ia, ib] : topo.states.graph.edges()) {
       std::vector<int> a = topo.states.states[static_cast<std::size_t>(ia)].contacts;
@@ -426,6 +435,12 @@ TEST_P(DeviatedTopology, AdjacentStatesHaveNestedContactSets) {
               << testing::PrintToString(testing_support::contact_names(model, a)) << " ~ "
               << testing::PrintToString(testing_support::contact_names(model, c))
               << " but no realization pieces of those sets meet (Prop 5.1, S6)\n"
+              << deviation_string(task, d);
+          EXPECT_TRUE(listed.count({a, c}))
+              << f.name << " world " << k << ": adjacent "
+              << testing::PrintToString(testing_support::contact_names(model, a)) << " ~ "
+              << testing::PrintToString(testing_support::contact_names(model, c))
+              << " is not listed by possible_contiguity\n"
               << deviation_string(task, d);
         }
         continue;

@@ -12,7 +12,10 @@
 //    flush (collinear_edges: six contacts of order 2 at one configuration,
 //    whose neighbours all have fewer contacts). The corollary's proof takes
 //    a state of order k to be a manifold of dimension 3 - k.
-// 2. Prop 5.4 (L2678) on the realization pieces: for contiguous states with
+// 2. Prop 5.1 on the nominal task: every G-Nom edge is a possibly
+//    contiguous pair (states/contiguity.h) marked nominal, and every listed
+//    pair is nested with meeting pieces.
+//    Prop 5.4 (L2678) on the realization pieces: for contiguous states with
 //    Ord(E_i) > Ord(E_j), every orientation piece of DR_i lies in a piece of
 //    DR_j (DR(E) = the pieces' orientations × ∩_{h in CB} CUr_h, so with
 //    CB_i ⊋ CB_j the pieces decide the inclusion; A13: closed sets, no
@@ -41,6 +44,7 @@
 #include <algorithm>
 #include <iostream>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -48,6 +52,7 @@
 #include "cspace/topology.h"
 #include "io/task_yaml.h"
 #include "kernel/task_validate.h"
+#include "states/contiguity.h"
 #include "states/observation.h"
 #include "tests/support/deviated_world.h"
 #include "tests/support/fixtures.h"
@@ -175,6 +180,37 @@ TEST_P(Propositions, Corollary55AndProposition54OnThePieces) {
                           << " is in no piece of DR " << names(*b.model, lo->contacts);
     }
   }
+  // Prop 5.1 on the nominal task (states/contiguity.h): every G-Nom edge is a
+  // possibly contiguous pair marked nominal, and every listed pair is nested
+  // with realization pieces that meet (checked here again, by range).
+  std::set<std::pair<int, int>> listed, listed_nominal;
+  for (const Contiguity& c : possible_contiguity(*b.states)) {
+    listed.insert({c.lower, c.upper});
+    if (c.nominal) listed_nominal.insert({c.lower, c.upper});
+    const PrimaryState& lo = ps.states[static_cast<std::size_t>(c.lower)];
+    const PrimaryState& up = ps.states[static_cast<std::size_t>(c.upper)];
+    EXPECT_TRUE(strictly_inside(*b.model, lo.contacts, up.contacts));
+    bool meet = false;
+    for (const StatePiece& p : b.pieces[static_cast<std::size_t>(c.lower)])
+      for (const StatePiece& q : b.pieces[static_cast<std::size_t>(c.upper)])
+        meet = meet || turn_in(q.range, p.range.from) || turn_in(p.range, q.range.from);
+    EXPECT_TRUE(meet) << c.lower << "-" << c.upper;
+  }
+  long gnom = 0;
+  for (auto [ia, ib] : ps.graph.edges()) {
+    const PrimaryState& x = ps.states[static_cast<std::size_t>(ia)];
+    const PrimaryState& y = ps.states[static_cast<std::size_t>(ib)];
+    const std::pair<int, int> key = strictly_inside(*b.model, x.contacts, y.contacts)
+                                        ? std::pair<int, int>{x.id, y.id}
+                                        : std::pair<int, int>{y.id, x.id};
+    ++gnom;
+    EXPECT_TRUE(listed_nominal.count(key))
+        << GetParam().name << ": G-Nom edge " << key.first << "-" << key.second
+        << " is not a nominal possibly contiguous pair";
+  }
+  EXPECT_EQ(static_cast<long>(listed_nominal.size()), gnom);
+  RecordProperty("contiguous_only_under_deviation",
+                 static_cast<int>(listed.size() - listed_nominal.size()));
   RecordProperty("states_below_order_3", lower);
   RecordProperty("at_window_end", at_window);
   RecordProperty("lower_dimensional", degenerate);

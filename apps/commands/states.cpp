@@ -88,6 +88,8 @@ int States::run() {
   set_activity("writing the outputs of " + task_.path);
   nlohmann::json j = states_json(model, topo, reactions, observable);
   j["confusable"] = confusable_json(confusable);
+  const std::vector<Contiguity> contiguity = possible_contiguity(observable);
+  j["contiguity"] = contiguity_json(contiguity);
   const std::string json = j.dump(1) + "\n";
   std::vector<std::pair<std::string, std::string>> pictures;
   if (!svg_dir_.empty()) {
@@ -100,6 +102,7 @@ int States::run() {
   std::ostream& human = json_.empty() ? std::cerr : std::cout;
   if (json_.empty()) print_result(json);
   human << states_table(model, topo, reactions, observable);
+  human << contiguity_table(contiguity);
   human << confusable_table(model, topo, confusable);
   char line[96];
   std::snprintf(line, sizeof line, "time: %.2f s (confusable pairs %.2f s)\n", seconds,
