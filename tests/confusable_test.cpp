@@ -15,9 +15,6 @@
 //      significant force in both DGs on a fixed grid of rational forces
 //      (the grid's points in both by the H-representations, each confirmed
 //      by the LP).
-#include <CGAL/Gmpz.h>
-#include <CGAL/QP_functions.h>
-#include <CGAL/QP_models.h>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -31,6 +28,7 @@
 #include "cspace/topology.h"
 #include "io/task_yaml.h"
 #include "states/confusable.h"
+#include "tests/support/cone_lp.h"
 #include "tests/support/deviated_world.h"
 #include "tests/support/fixtures.h"
 #include "tests/support/rationals.h"
@@ -42,6 +40,7 @@ namespace {
 
 using testing_support::Fixture;
 using testing_support::frac;
+using testing_support::lp_in_sum;
 using testing_support::ParamName;
 
 #ifdef FINEPLAN_SANITIZED
@@ -49,39 +48,6 @@ constexpr int kGridPiecePairs = 8, kRandomTrials = 40;
 #else
 constexpr int kGridPiecePairs = 40, kRandomTrials = 200;
 #endif
-
-using Program = CGAL::Quadratic_program<CGAL::Gmpz>;
-
-CGAL::Gmpz gmpz(const Integer& z) {
-  return CGAL::Gmpz(z.get_mpz_t());
-}
-
-Integer lcm(const Integer& a, const Integer& b) {
-  Integer out;
-  mpz_lcm(out.get_mpz_t(), a.get_mpz_t(), b.get_mpz_t());
-  return out;
-}
-
-// g in cone(gens) ⊕ box(eps), by the LP "G lambda + s = g, lambda >= 0,
-// |s_i| <= eps_i", row i scaled by D_i (integer data; s_i = s'_i / D_i).
-bool lp_in_sum(const std::vector<Vec3>& gens, const Vec3& eps, const Vec3& g) {
-  Program lp(CGAL::EQUAL, true, 0, false, 0);
-  const int n = static_cast<int>(gens.size());
-  for (int i = 0; i < 3; ++i) {
-    const auto ui = static_cast<std::size_t>(i);
-    const Integer d = lcm(g[ui].get_den(), eps[ui].get_den());
-    for (int j = 0; j < n; ++j) {
-      const Rational v = gens[static_cast<std::size_t>(j)][ui] * d;  // gens are integer
-      lp.set_a(j, i, gmpz(v.get_num()));
-    }
-    const Rational e = eps[ui] * d, b = g[ui] * d;
-    lp.set_a(n + i, i, 1);
-    lp.set_l(n + i, true, -gmpz(e.get_num()));
-    lp.set_u(n + i, true, gmpz(e.get_num()));
-    lp.set_b(i, gmpz(b.get_num()));
-  }
-  return !CGAL::solve_linear_program(lp, CGAL::Gmpz()).is_infeasible();
-}
 
 // Outside the threshold cylinder (5.1, 5.2 with A16), written out again.
 bool outside_cylinder(const Task& t, const Vec3& g) {

@@ -15,9 +15,6 @@
 //    bounds). The estimate of the observation must list a state with the real
 //    contact set: zero misses. Real contact sets that no nominal primary state
 //    has are complementary states (not built yet): counted and reported.
-#include <CGAL/Gmpz.h>
-#include <CGAL/QP_functions.h>
-#include <CGAL/QP_models.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -33,6 +30,7 @@
 #include "io/task_yaml.h"
 #include "kernel/task_validate.h"
 #include "states/observation.h"
+#include "tests/support/cone_lp.h"
 #include "tests/support/deviated_world.h"
 #include "tests/support/fixtures.h"
 #include "tests/support/rationals.h"
@@ -45,6 +43,7 @@ namespace {
 
 using testing_support::Fixture;
 using testing_support::frac;
+using testing_support::lp_in_sum;
 using testing_support::ParamName;
 using testing_support::Sampler;
 
@@ -53,28 +52,6 @@ constexpr int kWorlds = 3, kDrawsPerWorld = 40;
 #else
 constexpr int kWorlds = 12, kDrawsPerWorld = 150;
 #endif
-
-using Program = CGAL::Quadratic_program<CGAL::Gmpz>;
-
-CGAL::Gmpz gmpz(const Rational& q) {
-  return CGAL::Gmpz(q.get_num_mpz_t());
-}
-
-// g in cone(G) ⊕ box(eps), by the LP (integer data).
-bool lp_in_sum(const std::vector<Vec3>& gens, const Vec3& eps, const Vec3& g) {
-  Program lp(CGAL::EQUAL, true, 0, false, 0);
-  const int n = static_cast<int>(gens.size());
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < 3; ++i)
-      lp.set_a(j, i, gmpz(gens[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)]));
-  for (int i = 0; i < 3; ++i) {
-    lp.set_a(n + i, i, 1);
-    lp.set_l(n + i, true, -gmpz(eps[static_cast<std::size_t>(i)]));
-    lp.set_u(n + i, true, gmpz(eps[static_cast<std::size_t>(i)]));
-    lp.set_b(i, gmpz(g[static_cast<std::size_t>(i)]));
-  }
-  return !CGAL::solve_linear_program(lp, CGAL::Gmpz()).is_infeasible();
-}
 
 Vec3 vec(long a, long b, long c) {
   return {Rational(a), Rational(b), Rational(c)};

@@ -467,15 +467,29 @@ TEST_P(Operators, EveryRealOutcomeIsListed) {
 }
 
 // Under the sanitizers (ten minutes for a corpus task): the default task only.
-std::vector<Fixture> operator_fixtures() {
-  std::vector<Fixture> all = testing_support::split_long(testing_support::fixtures(), false);
-  for (const Fixture& f : testing_support::s1_fixtures()) all.push_back(f);
-#ifdef FINEPLAN_SANITIZED
-  std::erase_if(all, [](const Fixture& f) { return f.name != "block_corner"; });
-#endif
-  return all;
+// The operator sets of the three fixtures with the most states take 2-4 min
+// each here (release): they run on demand, under "Long/" (`ctest --preset
+// long`), like the brute forces of the largest fixtures.
+bool long_for_operators(const Fixture& f) {
+  return f.name == "two_static_objects" || f.name == "u_shaped_part" ||
+         f.name == "touching_statics";
 }
-INSTANTIATE_TEST_SUITE_P(Corpus, Operators, ::testing::ValuesIn(operator_fixtures()), ParamName());
+
+std::vector<Fixture> operator_fixtures(bool on_demand) {
+  std::vector<Fixture> out;
+  for (const Fixture& f : testing_support::split_long(testing_support::fixtures(), false))
+    if (long_for_operators(f) == on_demand) out.push_back(f);
+  if (!on_demand)
+    for (const Fixture& f : testing_support::s1_fixtures()) out.push_back(f);
+#ifdef FINEPLAN_SANITIZED
+  std::erase_if(out, [](const Fixture& f) { return f.name != "block_corner"; });
+#endif
+  return out;
+}
+INSTANTIATE_TEST_SUITE_P(Corpus, Operators, ::testing::ValuesIn(operator_fixtures(false)),
+                         ParamName());
+INSTANTIATE_TEST_SUITE_P(Long, Operators, ::testing::ValuesIn(operator_fixtures(true)),
+                         ParamName());
 
 }  // namespace
 }  // namespace fineplan

@@ -32,12 +32,16 @@
 #include "cspace/topology.h"
 #include "io/task_yaml.h"
 #include "states/confusable.h"
+#include "tests/support/cone_lp.h"
 #include "tests/support/names.h"
 
 namespace fineplan {
 namespace {
 
-using Program = CGAL::Quadratic_program<CGAL::Gmpz>;
+using testing_support::gmpz;
+using testing_support::lp_in_sum;
+using testing_support::Program;
+using testing_support::row_scale;
 
 std::string states_path(const std::string& name) {
   return std::string(FINEPLAN_TEST_DATA) + "/states/" + name + ".yaml";
@@ -94,52 +98,10 @@ ConfusablePair pair_of(const World& w, int i, int j) {
 // `dim` coordinates (dim = 2 drops the torque: the (f_x, f_y) projection of
 // the sum is the projection of the cone plus the box of (eps_fx, eps_fy)).
 
-CGAL::Gmpz gmpz(const Integer& z) {
-  return CGAL::Gmpz(z.get_mpz_t());
-}
-
-Integer lcm(const Integer& a, const Integer& b) {
-  Integer out;
-  mpz_lcm(out.get_mpz_t(), a.get_mpz_t(), b.get_mpz_t());
-  return out;
-}
-
 Rational rational(const CGAL::Quotient<CGAL::Gmpz>& q) {
   Rational r(Integer(q.numerator().mpz()), Integer(q.denominator().mpz()));
   r.canonicalize();
   return r;
-}
-
-// Row i's scale: the lcm of the denominators of the generators' i-th
-// coordinates, eps_i and the extra values.
-Integer row_scale(const std::vector<std::vector<Vec3>>& cones, const Vec3& eps, std::size_t i,
-                  const std::vector<Rational>& extra) {
-  Integer d = eps[i].get_den();
-  for (const auto& gens : cones)
-    for (const Vec3& g : gens) d = lcm(d, g[i].get_den());
-  for (const Rational& r : extra) d = lcm(d, r.get_den());
-  return d;
-}
-
-// g (its first dim coordinates) in cone(gens) ⊕ box(eps): "G lambda + s = g,
-// lambda >= 0, |s_i| <= eps_i", row i scaled to integers.
-bool lp_in_sum(const std::vector<Vec3>& gens, const Vec3& eps, const Vec3& g, int dim) {
-  Program lp(CGAL::EQUAL, true, 0, false, 0);
-  const int n = static_cast<int>(gens.size());
-  for (int i = 0; i < dim; ++i) {
-    const auto ui = static_cast<std::size_t>(i);
-    const Integer d = row_scale({gens}, eps, ui, {g[ui]});
-    for (int j = 0; j < n; ++j) {
-      const Rational v = gens[static_cast<std::size_t>(j)][ui] * d;
-      lp.set_a(j, i, gmpz(v.get_num()));
-    }
-    const Rational e = eps[ui] * d, b = g[ui] * d;
-    lp.set_a(n + i, i, 1);
-    lp.set_l(n + i, true, -gmpz(e.get_num()));
-    lp.set_u(n + i, true, gmpz(e.get_num()));
-    lp.set_b(i, gmpz(b.get_num()));
-  }
-  return !CGAL::solve_linear_program(lp, CGAL::Gmpz()).is_infeasible();
 }
 
 struct Extreme {
