@@ -144,6 +144,19 @@ void SvgCanvas::footer_line(double ax, double ay, double bx, double by, const st
       style, "");
 }
 
+namespace {
+
+// The title's font size: 14 px, smaller (down to 8 px) when a sans-serif line
+// of that size (about 0.56 em a character) would run past the picture's width.
+int title_size(const std::string& title, double width) {
+  std::size_t chars = 0;  // UTF-8 code points
+  for (unsigned char c : title) chars += (c & 0xC0) != 0x80 ? 1 : 0;
+  const double fit = (width - 16) / (0.56 * static_cast<double>(std::max<std::size_t>(chars, 1)));
+  return static_cast<int>(std::clamp(fit, 8.0, 14.0));
+}
+
+}  // namespace
+
 std::string SvgCanvas::str(const std::string& title) const {
   const double width = std::max(w_, min_w_), height = 48 + h_ + footer_h_;
   std::ostringstream s;
@@ -154,7 +167,7 @@ std::string SvgCanvas::str(const std::string& title) const {
     << "' fill='white'/>\n<clipPath id='view'><rect x='0' y='0' width='" << fmt(w_) << "' height='"
     << fmt(h_) << "'/></clipPath>\n<g clip-path='url(#view)'>\n"
     << body_.str() << "</g>\n"
-    << text_element(8, -28, title, 14, "") << header_.str();
+    << text_element(8, -28, title, title_size(title, width), "") << header_.str();
   if (footer_h_ > 0)
     s << "<g transform='translate(0 " << fmt(h_) << ")'>\n" << footer_.str() << "</g>\n";
   s << "</svg>\n";
