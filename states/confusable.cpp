@@ -7,6 +7,7 @@
 #include <map>
 #include <utility>
 
+#include "states/envelope_regions.h"
 #include "uncertainty/cell_region.h"
 
 namespace fineplan {
@@ -24,44 +25,6 @@ TurnRange widened(const TurnRange& r, const Rational& tau) {
   TurnRange w{r.from.turned(-tau), r.to.turned(tau), false};
   if (!turn_in(w, r.from) || !turn_in(w, r.to)) w.whole = true;
   return w;
-}
-
-Orientation orientation_of(const Turn& t) {
-  if (sgn(t.w) == 0) return Orientation::infinity();
-  return Orientation::from_t(t.u / t.w);
-}
-
-// The rotation by 180 deg: (u + tau w : w - tau u) as tau -> inf.
-Turn half_turn(const Turn& t) {
-  return {t.w, -t.u};
-}
-
-// Rational rotations spread over the range [lo, hi] (counter-clockwise):
-// interpolated in t = tan(phi / 2), or in the chart turned by 180 deg when
-// the range crosses phi = 180 deg; the midpoint first, the ends last.
-std::vector<Turn> spread(const Turn& lo, const Turn& hi) {
-  std::vector<Turn> out;
-  auto finite_increasing = [](const Turn& a, const Turn& b) {
-    return sgn(a.w) != 0 && sgn(b.w) != 0 && a.u / a.w < b.u / b.w;
-  };
-  bool turned = false;
-  Turn a = lo, b = hi;
-  if (!finite_increasing(a, b)) {
-    a = half_turn(lo);
-    b = half_turn(hi);
-    turned = true;
-  }
-  if (finite_increasing(a, b)) {
-    const Rational ta = a.u / a.w, tb = b.u / b.w;
-    for (int num : {4, 2, 6, 1, 3, 5, 7}) {
-      Turn t = Turn::from_t(ta + (tb - ta) * Rational(num) / 8);
-      if (turned) t = half_turn(t);  // back: -180 deg is +180 deg
-      out.push_back(t);
-    }
-  }
-  out.push_back(lo);
-  out.push_back(hi);
-  return out;
 }
 
 struct Plane {
@@ -433,79 +396,25 @@ ForceOverlap force_overlap(const Task& task, const ForceDomain& a, const ForceDo
 
 namespace {
 
-struct CachedRegion {
-  bool built = false;
-  bool exists = false;  // the contact has an envelope cell on the topology cell
-  CellRegion region;
-  std::optional<RegionBox> box;
-};
-
-bool boxes_meet(const RegionBox& a, const RegionBox& b) {
-  return a.xmin <= b.xmax && b.xmin <= a.xmax && a.ymin <= b.ymax && b.ymin <= a.ymax;
-}
+using states_detail::EnvelopeRegions;
 
 class Finder {
  public:
   explicit Finder(const StateModel& s)
-      : s_(s),
-        model_(s.model()),
-        cu_(s.cu()),
-        ncells_(s.topology().sweep.cells.size()),
-        by_cell_(cu_.contacts.size()),
-        cache_(cu_.contacts.size()) {
+      : s_(s), model_(s.model()), regions_(model_, s.cu(), s.topology().sweep.cells.size()) {
     for (const ObservableState& o : s.states()) {
       widened_.emplace_back();
       for (const ReactionPiece& rp : o.reaction)
         widened_.back().push_back(widened(rp.piece.range, s.observation_tau()));
     }
-    for (std::size_t h = 0; h < cu_.contacts.size(); ++h) {
-      by_cell_[h].resize(ncells_);
-      cache_[h].resize(ncells_);
-      const auto& cells = cu_.contacts[h].cells;
-      for (std::size_t k = 0; k < cells.size(); ++k) {
-        const int c = cells[k].topology_cell;
-        if (c >= 0 && static_cast<std::size_t>(c) < ncells_)
-          by_cell_[h][static_cast<std::size_t>(c)].push_back(k);
-      }
-    }
   }
 
   ConfusablePair pair(int i, int j, ConfusableStats& stats);
+  long regions_built() const { return regions_.built(); }
 
  private:
-  const CachedRegion& region(std::size_t h, std::size_t c, ConfusableStats& stats) {
-    CachedRegion& r = cache_[h][c];
-    if (r.built) return r;
-    r.built = true;
-    const auto& ks = by_cell_[h][c];
-    r.exists = !ks.empty();
-    const ContactEnvelope& env = cu_.contacts[h];
-    for (std::size_t k : ks) {
-      CellRegion one = cell_region(model_, env, env.cells[k], cu_.requested_slack);
-      r.region = r.region.is_empty() ? std::move(one) : region_union(r.region, one);
-      ++stats.regions;
-    }
-    r.box = r.region.bbox();
-    return r;
-  }
-
   bool certified(int i, int j, const Rational& x, const Rational& y, const Orientation& phi) const {
     return s_.config_observable(i, x, y, phi) && s_.config_observable(j, x, y, phi);
-  }
-
-  // A certified configuration at observed rotation t: the interior point of
-  // the cell's intersection, or of the intersection of the cuts at t.
-  // The cut of contact h at the n-th candidate rotation t of cell c (cached:
-  // pairs share contacts), or nullopt when t is outside its envelope.
-  const std::optional<CellRegion>& cut_at(std::size_t h, std::size_t c, std::size_t n,
-                                          const Turn& t) {
-    auto it = cuts_.find({h, c, n});
-    if (it != cuts_.end()) return it->second;
-    const ContactEnvelope& env = cu_.contacts[h];
-    std::optional<CellRegion> r;
-    if (orientation_in_envelope(env, t))
-      r = swept_segment_region(contact_sweep(model_, env, arc_at(env, t)), cu_.requested_slack);
-    return cuts_.emplace(std::array<std::size_t, 3>{h, c, n}, std::move(r)).first->second;
   }
 
   // A certified configuration at observed rotation t (the n-th candidate of
@@ -514,32 +423,18 @@ class Finder {
   std::optional<ConfigWitness> witness_at(int i, int j, const std::vector<int>& contacts,
                                           const std::optional<Point2>& cell_point, const Turn& t,
                                           std::size_t c, std::size_t n) {
-    const Orientation phi = orientation_of(t);
-    const int cell = static_cast<int>(c);
-    if (cell_point && certified(i, j, cell_point->x, cell_point->y, phi))
-      return ConfigWitness{cell_point->x, cell_point->y, phi, cell};
-    CellRegion cut;
-    bool first = true;
-    for (int h : contacts) {
-      const auto& one = cut_at(static_cast<std::size_t>(h), c, n, t);
-      if (!one) return std::nullopt;
-      cut = first ? *one : intersection(cut, *one);
-      first = false;
-      if (cut.is_empty()) return std::nullopt;
-    }
-    const auto p = cut.interior_point();
-    if (p && certified(i, j, p->x, p->y, phi)) return ConfigWitness{p->x, p->y, phi, cell};
-    return std::nullopt;
+    const auto p =
+        regions_.witness_at(contacts, cell_point, t, c, n,
+                            [&](const Rational& x, const Rational& y, const Orientation& phi) {
+                              return certified(i, j, x, y, phi);
+                            });
+    if (!p) return std::nullopt;
+    return ConfigWitness{p->x, p->y, states_detail::orientation_of(t), static_cast<int>(c)};
   }
 
   const StateModel& s_;
   const ContactModel& model_;
-  const Envelopes& cu_;
-  std::size_t ncells_;
-  std::vector<std::vector<std::vector<std::size_t>>> by_cell_;  // [contact][cell] -> cells
-  std::vector<std::vector<CachedRegion>> cache_;
-  std::map<std::array<std::size_t, 3>, std::optional<CellRegion>> cuts_;  // [contact, cell, n]
-  std::map<std::size_t, std::vector<Turn>> candidates_;                   // [cell]
+  EnvelopeRegions regions_;
   std::vector<std::vector<TurnRange>> widened_;  // [state][piece]: range widened by tau_r
 };
 
@@ -604,19 +499,19 @@ ConfusablePair Finder::pair(int i, int j, ConfusableStats& stats) {
   // At most this many candidate rotations are tried for witnesses per pair
   // (the flags stay outer answers without them).
   int budget = 9;
-  for (std::size_t c = 0; c < ncells_; ++c) {
+  for (std::size_t c = 0; c < regions_.cells(); ++c) {
     if (out.config_witness && (out.joint_config || !out.force)) break;
     bool all = true;
-    for (int h : contacts) all = all && !by_cell_[static_cast<std::size_t>(h)][c].empty();
+    for (int h : contacts) all = all && regions_.has_cell(static_cast<std::size_t>(h), c);
     if (!all) continue;
     ++stats.cells;
-    std::vector<const CachedRegion*> regions;
-    for (int h : contacts) regions.push_back(&region(static_cast<std::size_t>(h), c, stats));
+    std::vector<const EnvelopeRegions::Region*> regions;
+    for (int h : contacts) regions.push_back(&regions_.region(static_cast<std::size_t>(h), c));
     bool boxes = true;
     for (std::size_t p = 0; p < regions.size() && boxes; ++p)
       for (std::size_t q = p + 1; q < regions.size() && boxes; ++q)
-        boxes =
-            regions[p]->box && regions[q]->box && boxes_meet(*regions[p]->box, *regions[q]->box);
+        boxes = regions[p]->box && regions[q]->box &&
+                states_detail::boxes_meet(*regions[p]->box, *regions[q]->box);
     if (!boxes || !regions.front()->box) continue;
     ++stats.cells_after_bbox;
     CellRegion meet = regions.front()->region;
@@ -626,9 +521,7 @@ ConfusablePair Finder::pair(int i, int j, ConfusableStats& stats) {
     ++stats.cells_nonempty;
     out.config = true;
     // The cell's observed orientations (the first contact's envelope cell).
-    const EnvelopeCell& ec =
-        cu_.contacts[static_cast<std::size_t>(contacts.front())]
-            .cells[by_cell_[static_cast<std::size_t>(contacts.front())][c].front()];
+    const EnvelopeCell& ec = regions_.envelope_cell(static_cast<std::size_t>(contacts.front()), c);
     const TurnRange cell_range{ec.lo, ec.hi, false};
     std::vector<Overlap> here;  // force-confusable pieces this cell can see
     if (out.force)
@@ -638,12 +531,11 @@ ConfusablePair Finder::pair(int i, int j, ConfusableStats& stats) {
     if (!here.empty()) out.joint = true;
     if (out.config_witness && (here.empty() || out.joint_config)) continue;
     const std::optional<Point2> point = meet.interior_point();
-    auto cand = candidates_.find(c);
-    if (cand == candidates_.end()) cand = candidates_.emplace(c, spread(ec.lo, ec.hi)).first;
-    for (std::size_t n = 0; n < cand->second.size(); ++n) {
+    const std::vector<Turn>& cand = regions_.candidates(c, ec.lo, ec.hi);
+    for (std::size_t n = 0; n < cand.size(); ++n) {
       if ((out.config_witness && out.joint_config) || budget == 0) break;
       --budget;
-      const auto w = witness_at(i, j, contacts, point, cand->second[n], c, n);
+      const auto w = witness_at(i, j, contacts, point, cand[n], c, n);
       if (!w) continue;
       if (!out.config_witness) out.config_witness = w;
       if (out.joint_config) continue;
@@ -678,6 +570,7 @@ Confusable confusable_states(const StateModel& states) {
       ConfusablePair p = finder.pair(i, j, out.stats);
       if (p.config || p.force || p.joint) out.pairs.push_back(std::move(p));
     }
+  out.stats.regions = finder.regions_built();
   return out;
 }
 
