@@ -63,9 +63,39 @@ const Cone* widest(const std::vector<ReactionPiece>& pieces) {
 
 }  // namespace
 
+nlohmann::json complementary_state_json(const ContactModel& model, const ComplementaryState& s) {
+  nlohmann::json sample = nullptr;
+  if (s.witness)
+    sample = {{"x", coordinate_json(s.witness->x)},
+              {"y", coordinate_json(s.witness->y)},
+              {"x_decimal", coordinate_decimal(s.witness->x)},
+              {"y_decimal", coordinate_decimal(s.witness->y)},
+              {"orientation", orientation_json(s.witness->phi)},
+              {"cell", s.witness->cell}};
+  nlohmann::json pieces = nlohmann::json::array();
+  for (std::size_t i = 0; i < s.pieces.size(); ++i) {
+    nlohmann::json p = piece_json(s.pieces[i]);
+    p["touching"] = s.touching[i];
+    pieces.push_back(std::move(p));
+  }
+  nlohmann::json span = nlohmann::json::array();
+  if (!s.pieces.empty())
+    span = {orientation_json(s.pieces.front().range.from),
+            orientation_json(s.pieces.back().range.to)};
+  return {{"id", s.id},
+          {"contacts", contacts_json(model, s.contacts)},
+          {"order", s.order},
+          {"dim", s.dim},
+          {"orientations", std::move(span)},
+          {"sample", std::move(sample)},
+          {"kind", "complementary"},
+          {"pieces", std::move(pieces)},
+          {"realization_pieces", nlohmann::json::array()}};
+}
+
 nlohmann::json states_json(const ContactModel& model, const Topology& topo,
                            const std::vector<std::vector<ReactionPiece>>& reactions,
-                           const StateModel& observable) {
+                           const StateModel& observable, const ComplementaryStates* complementary) {
   const Task& task = model.task();
   nlohmann::json states = nlohmann::json::array();
   for (const PrimaryState& s : topo.states.states) {
@@ -93,6 +123,9 @@ nlohmann::json states_json(const ContactModel& model, const Topology& topo,
     j["realization_pieces"] = std::move(realization);
     states.push_back(std::move(j));
   }
+  if (complementary)
+    for (const ComplementaryState& s : complementary->states)
+      states.push_back(complementary_state_json(model, s));
   return {{"frame", "gripper"},
           {"friction", to_string(task.friction)},
           {"rho", to_string(task.rho)},
@@ -102,7 +135,7 @@ nlohmann::json states_json(const ContactModel& model, const Topology& topo,
 
 std::string states_table(const ContactModel& model, const Topology& topo,
                          const std::vector<std::vector<ReactionPiece>>& reactions,
-                         const StateModel& observable) {
+                         const StateModel& observable, const ComplementaryStates* complementary) {
   std::ostringstream out;
   const Task& task = model.task();
   out << "states of " << task.file << ": " << topo.states.states.size()
@@ -133,6 +166,25 @@ std::string states_table(const ContactModel& model, const Topology& topo,
   }
   out << "pieces: nominal / under deviation (cells and events of the sweep); a cone's shape with "
          "its number of extreme rays\n";
+  if (complementary) {
+    const ComplementaryStats& st = complementary->stats;
+    long witnessed = 0;
+    for (const ComplementaryState& s : complementary->states) witnessed += s.witness ? 1 : 0;
+    out << "complementary states (S2, outer: contact sets not primary, D(CB) = ∩ CUr nonempty): "
+        << complementary->states.size() << ", " << witnessed << " with a certified witness; "
+        << st.edges << " co-occurrence edges, " << st.vertex_groups << " vertex-on-vertex groups; "
+        << st.regions << " CUr cell regions\n";
+    for (const ComplementaryState& s : complementary->states) {
+      std::string contacts;
+      for (int id : s.contacts)
+        contacts +=
+            (contacts.empty() ? "" : " ") + model.contacts()[static_cast<std::size_t>(id)].name;
+      std::snprintf(line, sizeof line, "  %4d  %-7s %5d %3d %6zu  %-45s  %s\n", s.id, "compl.",
+                    s.order, s.dim, s.pieces.size(), s.witness ? "witnessed" : "no witness (outer)",
+                    contacts.c_str());
+      out << line;
+    }
+  }
   return out.str();
 }
 

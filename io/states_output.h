@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cspace/topology.h"
+#include "states/complementary.h"
 #include "states/cone.h"
 #include "states/confusable.h"
 #include "states/observation.h"
@@ -24,16 +25,29 @@ nlohmann::json cone_json(const Cone& cone);
 //   "pieces": [{"cell" | "event", "orientations": [O1, O2], "reaction_nominal": CONE}],
 //   "realization_pieces": [{"cell" | "event", "orientations", "reaction": CONE,
 //                           "force_domain": [{"normal": [..], "offset": ".."}, ...]}]}]}
+// Then, when given, the complementary states (states/complementary.h), ids
+// after the primary ones, in the same shape as far as it applies:
+//   {"id", "contacts", "order", "dim", "orientations": [O1, O2] (the first
+//    piece's start, the last one's end), "sample": the witness {"x", "y",
+//    "x_decimal", "y_decimal", "orientation"} | null, "kind": "complementary",
+//    "pieces": [{"cell", "orientations", "touching"}], "realization_pieces": []}
 nlohmann::json states_json(const ContactModel& model, const Topology& topo,
                            const std::vector<std::vector<ReactionPiece>>& reactions,
-                           const StateModel& observable);
+                           const StateModel& observable,
+                           const ComplementaryStates* complementary = nullptr);
+
+// One complementary state in that shape.
+nlohmann::json complementary_state_json(const ContactModel& model, const ComplementaryState& s);
 
 // One line a state: id, kind, order, dimension, pieces, the shapes of the
 // nominal and the uncertain reaction cones (the widest over the pieces),
 // contacts.
+// Then one line a complementary state (id, kind, order, dimension, pieces,
+// witnessed or not, contacts) and their counts.
 std::string states_table(const ContactModel& model, const Topology& topo,
                          const std::vector<std::vector<ReactionPiece>>& reactions,
-                         const StateModel& observable);
+                         const StateModel& observable,
+                         const ComplementaryStates* complementary = nullptr);
 
 // The confusable pairs (STATES.md S16), for the "confusable" key of the
 // states JSON: [{"states": [I, J], "config": B, "force": B, "joint": B,

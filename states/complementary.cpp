@@ -393,10 +393,10 @@ ComplementaryStates complementary_states(const ContactModel& model, const Topolo
           if (mask & (1u << k)) sub.push_back(set[k]);
         hints.emplace(std::move(sub), *s.witness);
       }
-    s.order = s.witness ? gradient_rank(model, set, s.witness->x, s.witness->y, s.witness->phi)
-                        : static_cast<int>(set.size());
     const auto k = constraints.find(set);
     s.dim = 3 - (k != constraints.end() ? k->second : static_cast<int>(set.size()));
+    s.order = s.witness ? gradient_rank(model, set, s.witness->x, s.witness->y, s.witness->phi)
+                        : 3 - s.dim;
     if (!s.witness) ++st.unwitnessed;
     out.states.push_back(std::move(s));
   }

@@ -64,8 +64,8 @@ struct ComplementaryState {
   int id = -1;                // after the primary states' ids
   std::vector<int> contacts;  // ordered by name
   // Rank of the contacts' nominal C-surface gradients in (x, y, q) at the
-  // witness (|contacts| without a witness): a deviated world's gradients at a
-  // real configuration of the state are near them.
+  // witness (without one, the number of constraints, 3 - dim): a deviated
+  // world's gradients at a real configuration of the state are near them.
   int order = 0;
   // The dimension of its realization in a generic deviated world: 3 minus
   // its constraints, one per basic contact and two for a vertex-on-vertex

@@ -255,7 +255,23 @@ TEST(Cli, StatesListsEveryPrimaryStateWithItsNominalReactionCones) {
   ASSERT_EQ(r.status, 0) << r.out;
   auto topo = nlohmann::json::parse(c.out), j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["frame"], "gripper");
-  ASSERT_EQ(j["states"].size(), topo["states"].size());
+  // The primary states first, then the complementary ones (STATES.md S2),
+  // ids continuing.
+  ASSERT_GT(j["states"].size(), topo["states"].size());
+  for (std::size_t k = 0; k < j["states"].size(); ++k) {
+    const auto& s = j["states"][k];
+    EXPECT_EQ(s["id"].get<std::size_t>(), k);
+    EXPECT_EQ(s["kind"], k < topo["states"].size() ? "primary" : "complementary") << k;
+    if (k < topo["states"].size()) continue;
+    EXPECT_GE(s["contacts"].size(), 1u);
+    EXPECT_LE(s["contacts"].size(), 5u);
+    EXPECT_GE(s["pieces"].size(), 1u);
+    for (const auto& p : s["pieces"]) {
+      EXPECT_TRUE(p.contains("cell"));
+      EXPECT_EQ(p["orientations"].size(), 2u);
+    }
+    EXPECT_TRUE(s["sample"].is_null() || s["sample"].contains("x")) << s;
+  }
   // The goal (50, 25, 0): the block flush in the corner. The floor pushes up
   // along the block's bottom edge and the wall pushes right along its left
   // edge, so (0, 1, 0) and (1, 0, 0) are reaction directions there; nothing
@@ -285,6 +301,7 @@ TEST(Cli, StatesListsEveryPrimaryStateWithItsNominalReactionCones) {
   }
   Outcome table = run("fineplan", "states default --json /dev/null");
   EXPECT_NE(table.out.find("DGr_n"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("complementary states"), std::string::npos) << table.out;
   fs::path d = temp_dir();
   write(d / "bad.yaml", kClockwise);
   Outcome bad =

@@ -157,6 +157,8 @@ TEST_P(Complementary, CandidatesAreCliquesWithCertifiedWitnesses) {
     EXPECT_FALSE(primary.count(c)) << names;
     EXPECT_FALSE(s.pieces.empty()) << names;
     EXPECT_EQ(s.pieces.size(), s.touching.size());
+    EXPECT_GE(s.dim, 0);
+    EXPECT_LE(s.dim, 2);
     for (std::size_t p = 0; p < c.size(); ++p)
       for (std::size_t q = p + 1; q < c.size(); ++q) {
         const std::vector<int> pair{c[p], c[q]};
@@ -191,7 +193,7 @@ TEST_P(Complementary, CandidatesAreCliquesWithCertifiedWitnesses) {
       on_piece = on_piece || (p.cell == x.cell && turn_in(p.range, Turn::of(x.phi)));
     EXPECT_TRUE(on_piece) << names << ": the witness's orientation is on no piece";
     EXPECT_GE(s.order, 1);
-    EXPECT_LE(s.order, static_cast<int>(c.size()));
+    EXPECT_LE(s.order, std::min<int>(3, static_cast<int>(c.size())));
   }
   const ComplementaryStats& st = w.comp.stats;
   RecordProperty("candidates", static_cast<int>(w.comp.states.size()));

@@ -3,7 +3,10 @@
 // pieces, per piece its nominal reaction directions DGr_n (5.3.2) as an exact
 // cone in the gripper frame, and per piece of its realization under deviation
 // the reaction cone DGr (5.4.2) and the force domain DGr ⊕ Ug(0) of DG (5.5.2);
-// then the confusable pairs of states (5.5.3, states/confusable.h).
+// then the complementary states (S2, states/complementary.h: contact sets that
+// occur only under deviation, with their pieces and a certified witness of
+// D(CB), ids after the primary ones) and the confusable pairs of states
+// (5.5.3, states/confusable.h).
 // --svg draws DR and DC, DGr in the dual plane and DG (io/states_svg.h).
 #include <CLI/CLI.hpp>
 
@@ -19,6 +22,7 @@
 #include "cspace/topology.h"
 #include "io/states_output.h"
 #include "io/states_svg.h"
+#include "states/complementary.h"
 #include "states/confusable.h"
 #include "states/observation.h"
 #include "states/reaction.h"
@@ -83,10 +87,14 @@ int States::run() {
   const auto t1 = std::chrono::steady_clock::now();
   const Confusable confusable = confusable_states(observable);
   const auto t2 = std::chrono::steady_clock::now();
-  const double seconds = std::chrono::duration<double>(t2 - t0).count();
+  set_activity("computing the complementary states of " + task_.path);
+  const ComplementaryStates complementary = complementary_states(observable);
+  const auto t3 = std::chrono::steady_clock::now();
+  const double seconds = std::chrono::duration<double>(t3 - t0).count();
   const double pairs_seconds = std::chrono::duration<double>(t2 - t1).count();
+  const double complementary_seconds = std::chrono::duration<double>(t3 - t2).count();
   set_activity("writing the outputs of " + task_.path);
-  nlohmann::json j = states_json(model, topo, reactions, observable);
+  nlohmann::json j = states_json(model, topo, reactions, observable, &complementary);
   j["confusable"] = confusable_json(confusable);
   const std::string json = j.dump(1) + "\n";
   std::vector<std::pair<std::string, std::string>> pictures;
@@ -99,11 +107,12 @@ int States::run() {
   out.commit();
   std::ostream& human = json_.empty() ? std::cerr : std::cout;
   if (json_.empty()) print_result(json);
-  human << states_table(model, topo, reactions, observable);
+  human << states_table(model, topo, reactions, observable, &complementary);
   human << confusable_table(model, topo, confusable);
-  char line[96];
-  std::snprintf(line, sizeof line, "time: %.2f s (confusable pairs %.2f s)\n", seconds,
-                pairs_seconds);
+  char line[128];
+  std::snprintf(line, sizeof line,
+                "time: %.2f s (confusable pairs %.2f s, complementary states %.2f s)\n", seconds,
+                pairs_seconds, complementary_seconds);
   human << line;
   std::string wrote = json_;
   if (!svg_dir_.empty())
