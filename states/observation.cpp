@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <stdexcept>
 
+#include "states/complementary.h"
 #include "uncertainty/partition.h"
 #include "uncertainty/position.h"
 
@@ -77,16 +79,40 @@ StateModel::StateModel(const ContactModel& model, const Topology& topo)
   }
 }
 
+const ObservableState& StateModel::state(int id) const {
+  const auto k = static_cast<std::size_t>(id);
+  return k < states_.size() ? states_[k] : complementary_.at(k - states_.size());
+}
+
+void StateModel::add_complementary(const ComplementaryStates& candidates) {
+  const Task& task = model_.task();
+  const ReactionUncertainty u = reaction_uncertainty(task);
+  for (const ComplementaryState& c : candidates.states) {
+    if (c.id != static_cast<int>(states_.size() + complementary_.size()))
+      throw std::invalid_argument("add_complementary: ids must follow the states' ids");
+    ObservableState o;
+    o.state = c.id;
+    o.complementary = true;
+    o.contacts = c.contacts;
+    for (const StatePiece& p : c.pieces) {
+      Cone cone = uncertain_reaction(model_, u, c.contacts, p.range, task.friction, task.rho);
+      o.force.push_back(force_domain(cone, force_));
+      o.reaction.push_back({p, std::move(cone)});
+    }
+    complementary_.push_back(std::move(o));
+  }
+}
+
 bool StateModel::config_observable(int state, const Rational& x, const Rational& y,
                                    const Orientation& phi) const {
-  const ObservableState& s = states_[static_cast<std::size_t>(state)];
+  const ObservableState& s = this->state(state);
   return std::all_of(s.contacts.begin(), s.contacts.end(), [&](int h) {
     return envelope_contains(model_, cu_.contacts[static_cast<std::size_t>(h)], x, y, phi);
   });
 }
 
 bool StateModel::force_observable(int state, const Orientation& phi, const Vec3& g) const {
-  const ObservableState& s = states_[static_cast<std::size_t>(state)];
+  const ObservableState& s = this->state(state);
   const Turn at = Turn::of(phi);
   const TurnRange window{at.turned(-tau_r_), at.turned(tau_r_), false};
   for (std::size_t i = 0; i < s.reaction.size(); ++i)
@@ -103,13 +129,14 @@ StateModel::Estimate StateModel::estimate(const Rational& x, const Rational& y,
   const PartitionResult part = partition(model_, cu_, x, y, phi);
   std::vector<char> held(model_.contacts().size(), 0);
   for (int h : part.contacts) held[static_cast<std::size_t>(h)] = 1;
-  for (const ObservableState& s : states_) {
-    const bool dc = std::all_of(s.contacts.begin(), s.contacts.end(),
-                                [&](int h) { return held[static_cast<std::size_t>(h)] != 0; });
-    if (!dc) continue;
-    if (out.significant && !force_observable(s.state, phi, g)) continue;
-    out.candidates.push_back(s.state);
-  }
+  for (const auto* list : {&states_, &complementary_})
+    for (const ObservableState& s : *list) {
+      const bool dc = std::all_of(s.contacts.begin(), s.contacts.end(),
+                                  [&](int h) { return held[static_cast<std::size_t>(h)] != 0; });
+      if (!dc) continue;
+      if (out.significant && !force_observable(s.state, phi, g)) continue;
+      out.candidates.push_back(s.state);
+    }
   const Vec3 eps{force_.eps_fx, force_.eps_fy, force_.eps_ftau};
   bool zero_possible = true;
   for (std::size_t i = 0; i < 3; ++i) zero_possible = zero_possible && abs(g[i]) <= eps[i];

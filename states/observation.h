@@ -53,9 +53,12 @@ bool significant(const Task& task, const Vec3& g);
 // as significant; S15's warning)?
 bool box_inside_threshold(const Task& task);
 
+struct ComplementaryStates;
+
 // A state as the estimator sees it: its contact set, its DGr pieces and DG.
 struct ObservableState {
   int state = -1;
+  bool complementary = false;  // a complementary candidate (states/complementary.h)
   std::vector<int> contacts;
   std::vector<ReactionPiece> reaction;  // DGr per realization piece
   std::vector<ForceDomain> force;       // DG per piece (before the threshold)
@@ -70,7 +73,20 @@ class StateModel {
   const Topology& topology() const { return topo_; }
   const Envelopes& cu() const { return cu_; }
   const Envelopes& cur() const { return cur_; }
+  // The primary states, by id.
   const std::vector<ObservableState>& states() const { return states_; }
+  // The complementary states added by add_complementary (ids after the
+  // primary ones, in order).
+  const std::vector<ObservableState>& complementary() const { return complementary_; }
+  // A primary or complementary state by id.
+  const ObservableState& state(int id) const;
+
+  // Adds the complementary candidates (states/complementary.h, ids after the
+  // primary states): DC the intersection of their contacts' CU (Prop 5.5 as
+  // for primary states), DGr and DG on their pieces (the cells where D(CB) is
+  // nonempty) by uncertain_reaction and force_domain. estimate() then lists
+  // them as well. Once, before any estimate.
+  void add_complementary(const ComplementaryStates& candidates);
   const ForceUncertainty& force_uncertainty() const { return force_; }
   // tau_r >= tan(eps_phi_r / 2): the half-width of the window of real
   // orientations [phi - tau_r, phi + tau_r] seen from an observed phi.
@@ -86,7 +102,7 @@ class StateModel {
 
   struct Estimate {
     bool significant = false;
-    std::vector<int> candidates;  // state ids, ascending
+    std::vector<int> candidates;  // state ids, ascending (the complementary ones last)
     bool free_possible = false;
   };
   // Every state in which the observation (x, y, phi; g in the gripper frame)
@@ -105,6 +121,7 @@ class StateModel {
   ForceUncertainty force_;
   Rational tau_r_;  // >= tan(eps_phi_r / 2)
   std::vector<ObservableState> states_;
+  std::vector<ObservableState> complementary_;
 };
 
 }  // namespace fineplan

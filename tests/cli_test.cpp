@@ -322,12 +322,18 @@ TEST(Cli, EstimateAtTheGoalAndInABatch) {
   auto j = nlohmann::json::parse(push.out);
   EXPECT_TRUE(j["significant"].get<bool>());
   EXPECT_FALSE(j["free_possible"].get<bool>());
-  bool found = false;
+  // The primary states first, then the complementary ones (ids after the
+  // primary states' 64).
+  bool found = false, complementary = false;
   for (const auto& c : j["candidates"]) {
-    EXPECT_EQ(c["kind"], "primary");
+    const bool primary = c["state"].get<int>() < 64;
+    EXPECT_EQ(c["kind"], primary ? "primary" : "complementary") << c;
+    EXPECT_TRUE(!complementary || !primary) << push.out;
+    complementary = complementary || !primary;
     found |= c["state"] == goal_state["id"] && c["contacts"] == goal_state["contacts"];
   }
   EXPECT_TRUE(found) << push.out;
+  EXPECT_TRUE(complementary) << push.out;
   auto pull = nlohmann::json::parse(run_json("fineplan", "estimate default 50 25 0 0 -5 0").out);
   EXPECT_TRUE(pull["candidates"].empty()) << pull;
   auto none = nlohmann::json::parse(run_json("fineplan", "estimate default 50 25 0 0 0 0").out);

@@ -10,7 +10,9 @@
 //   clique (each pair of its contacts is a nominal pair or a candidate
 //   itself), and its witness is in every contact's CUr (envelope_contains,
 //   recomputed here from envelopes()) at an orientation of one of its pieces,
-//   and in every contact's cell region (cell_region) of its cell.
+//   and in every contact's cell region (cell_region) of its cell;
+// * StateModel::estimate lists a candidate at its witness, without a force
+//   and with a significant one along its DGr.
 // The small fixtures with the tolerances of deviated_world.h; under the
 // sanitizers block_corner only.
 #include <gtest/gtest.h>
@@ -32,6 +34,7 @@
 #include "io/task_yaml.h"
 #include "kernel/task_validate.h"
 #include "states/complementary.h"
+#include "states/observation.h"
 #include "tests/support/deviated_world.h"
 #include "tests/support/fixtures.h"
 #include "tests/support/names.h"
@@ -223,7 +226,11 @@ TEST_P(Complementary, DeviatedContactSetsArePrimaryOrCandidates) {
        misses_nongeneric = 0, grasp_on_bound = 0, offsets = 0, offsets_on_bound = 0;
   std::set<std::vector<int>> candidates_seen;
   const auto t0 = std::chrono::steady_clock::now();
-  for (int attempt = 0; worlds < kWorlds && attempt < 20 * kWorlds; ++attempt) {
+  // Fewer worlds where the deviated topologies keep the nominal contact sets
+  // (convex squares, flush faces: no candidate is ever hit there).
+  const int n_worlds =
+      (f.name == "flush_rational" || f.name == "vertex_on_vertex") ? std::min(kWorlds, 2) : kWorlds;
+  for (int attempt = 0; worlds < n_worlds && attempt < 20 * n_worlds; ++attempt) {
     const Deviation d = draw_deviation(w.task, b, s, s.chance(2) ? 0 : (s.chance(2) ? 1 : -1));
     ++draws;
     const Task real = deviated_task(w.task, d);
@@ -283,6 +290,55 @@ TEST_P(Complementary, DeviatedContactSetsArePrimaryOrCandidates) {
             << " deviated primary states: " << hits_primary << " nominal sets, " << hits_candidate
             << " candidates (" << candidates_seen.size() << " distinct of " << known.size() << "), "
             << misses << " misses (" << misses_nongeneric << " not generic); " << seconds << " s\n";
+}
+
+// StateModel::estimate with the candidates added (add_complementary): at a
+// candidate's witness (in D(CB) = ∩ CUr, so in DC = ∩ CU) the state is a
+// candidate without a significant force (a light contact), and with a
+// significant force along a generator of its DGr on the witness's piece.
+TEST_P(Complementary, EstimateListsCandidatesAtTheirWitnesses) {
+  // Two fixtures (the StateModel's reaction cones of several thousand
+  // candidates take seconds on the others).
+  if (GetParam().name != "block_corner" && GetParam().name != "flush_rational")
+    GTEST_SKIP() << "the estimator is checked on block_corner and flush_rational";
+  const World& w = world(GetParam());
+  StateModel states(w.model, w.topo);
+  states.add_complementary(w.comp);
+  ASSERT_EQ(states.complementary().size(), w.comp.states.size());
+  long light = 0, forced = 0, checked = 0;
+  for (const ComplementaryState& s : w.comp.states) {
+    if (!s.witness || checked >= 100) continue;
+    ++checked;
+    const ComplementaryWitness& x = *s.witness;
+    const std::string names =
+        testing::PrintToString(testing_support::contact_names(w.model, s.contacts));
+    EXPECT_TRUE(states.state(s.id).complementary);
+    EXPECT_TRUE(states.config_observable(s.id, x.x, x.y, x.phi)) << names;
+    auto listed = [&](const Vec3& g) {
+      const auto e = states.estimate(x.x, x.y, x.phi, g);
+      return std::find(e.candidates.begin(), e.candidates.end(), s.id) != e.candidates.end();
+    };
+    if (box_inside_threshold(w.task)) {
+      ++light;
+      EXPECT_TRUE(listed(Vec3{0, 0, 0})) << names << ": not listed without a force";
+    }
+    const ObservableState& o = states.state(s.id);
+    for (std::size_t i = 0; i < o.reaction.size(); ++i) {
+      if (o.reaction[i].piece.cell != x.cell || o.reaction[i].cone.is_zero() ||
+          o.reaction[i].cone.is_whole_space())
+        continue;
+      Vec3 g = o.reaction[i].cone.generators().front();
+      while (!significant(w.task, g))
+        for (Rational& c : g) c *= 2;
+      ++forced;
+      EXPECT_TRUE(listed(g)) << names << ": not listed with the force " << to_string(g);
+      break;
+    }
+  }
+  RecordProperty("estimates_light", static_cast<int>(light));
+  RecordProperty("estimates_forced", static_cast<int>(forced));
+  std::cout << "[ estimate ] " << GetParam().name << ": " << checked << " witnessed candidates, "
+            << light << " estimates without a force, " << forced << " with one\n";
 }
 
 std::vector<Fixture> small_fixtures() {

@@ -4,6 +4,7 @@
 
 #include "apps/cli/args.h"
 #include "apps/cli/output.h"
+#include "states/complementary.h"
 
 namespace fineplan::cli {
 
@@ -51,6 +52,16 @@ const StateModel& Engine::states() {
     const Topology& topo = topology();
     set_activity("computing the states' observation domains of " + model_.task().file);
     states_.emplace(model_, topo);
+  }
+  return *states_;
+}
+
+const StateModel& Engine::states_with_complementary() {
+  states();
+  if (!complementary_added_) {
+    set_activity("computing the complementary states of " + model_.task().file);
+    states_->add_complementary(complementary_states(*states_));
+    complementary_added_ = true;
   }
   return *states_;
 }

@@ -34,6 +34,9 @@ class Engine {
   const EnvelopeRun& envelopes();
   // The states' observation domains (chapter 5) on topology().
   const StateModel& states();
+  // states() with the complementary candidates added (states/complementary.h),
+  // for the estimator.
+  const StateModel& states_with_complementary();
   // The states' operator sets (chapter 5.6) on states()'s CUr envelopes.
   const OperatorModel& operators();
 
@@ -42,6 +45,7 @@ class Engine {
   std::optional<Topology> topo_;
   std::optional<EnvelopeRun> run_;
   std::optional<StateModel> states_;
+  bool complementary_added_ = false;
   std::optional<OperatorModel> operators_;
 };
 

@@ -54,16 +54,16 @@ class Estimate final : public Command {
   static nlohmann::json answer(Engine& engine, const Observation& o) {
     const ContactModel& model = engine.model();
     check_in_window(model, o.c.phi, "PHI");
-    const StateModel& states = engine.states();
+    const StateModel& states = engine.states_with_complementary();
     const Vec3 g{o.fx, o.fy, o.tau / model.task().rho};
     const StateModel::Estimate e = states.estimate(o.c.x, o.c.y, o.c.phi, g);
     nlohmann::json candidates = nlohmann::json::array();
-    for (int id : e.candidates)
-      candidates.push_back(
-          {{"state", id},
-           {"contacts",
-            contacts_json(model, states.states()[static_cast<std::size_t>(id)].contacts)},
-           {"kind", "primary"}});
+    for (int id : e.candidates) {
+      const ObservableState& s = states.state(id);
+      candidates.push_back({{"state", id},
+                            {"contacts", contacts_json(model, s.contacts)},
+                            {"kind", s.complementary ? "complementary" : "primary"}});
+    }
     return {{"significant", e.significant},
             {"candidates", std::move(candidates)},
             {"free_possible", e.free_possible},
