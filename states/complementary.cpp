@@ -173,7 +173,10 @@ class Enumerator {
       box = held.bbox();
     }
     out.meets = true;
-    out.region = now == &held ? std::move(held) : *now;
+    if (now == &held)
+      out.region = std::move(held);
+    else
+      out.region = *now;
     return out;
   }
 

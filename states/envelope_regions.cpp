@@ -114,7 +114,7 @@ std::optional<Point2> EnvelopeRegions::witness_at(
     first = false;
     if (cut.is_empty()) return std::nullopt;
   }
-  const auto p = cut.interior_point();
+  auto p = cut.interior_point();
   if (p && certify(p->x, p->y, phi)) return p;
   return std::nullopt;
 }
