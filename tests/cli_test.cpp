@@ -299,9 +299,22 @@ TEST(Cli, StatesListsEveryPrimaryStateWithItsNominalReactionCones) {
     EXPECT_FALSE(inside(cone, {0, -1, 0})) << cone;
     EXPECT_TRUE(cone["pointed"].get<bool>());
   }
+  // Possible contiguity: the nominal pairs are G-Nom's edges (cspace's
+  // "adjacency"), each with the smaller contact set first.
+  std::set<std::pair<int, int>> adjacency, nominal;
+  for (const auto& e : topo["adjacency"])
+    adjacency.insert(std::minmax(e[0].get<int>(), e[1].get<int>()));
+  for (const auto& p : j["contiguity"]) {
+    const int lo = p["states"][0].get<int>(), up = p["states"][1].get<int>();
+    EXPECT_LT(j["states"][static_cast<std::size_t>(lo)]["contacts"].size(),
+              j["states"][static_cast<std::size_t>(up)]["contacts"].size());
+    if (p["nominal"].get<bool>()) nominal.insert(std::minmax(lo, up));
+  }
+  EXPECT_EQ(nominal, adjacency);
   Outcome table = run("fineplan", "states default --json /dev/null");
   EXPECT_NE(table.out.find("DGr_n"), std::string::npos) << table.out;
   EXPECT_NE(table.out.find("complementary states"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("possibly contiguous pairs"), std::string::npos) << table.out;
   fs::path d = temp_dir();
   write(d / "bad.yaml", kClockwise);
   Outcome bad =
@@ -355,6 +368,27 @@ TEST(Cli, EstimateAtTheGoalAndInABatch) {
   Outcome bad = run("fineplan", "estimate default 50 25 0 0 5 1x");
   EXPECT_EQ(bad.status, 2) << bad.out;
   EXPECT_NE(bad.out.find("TAU"), std::string::npos) << bad.out;
+  // The float build answers the same here for the primary states (it does not
+  // list the complementary ones), and says it is the float build.
+  Outcome flt = run_json("fineplan-float", "estimate default --batch " + (d / "q.txt").string());
+  ASSERT_EQ(flt.status, 0) << flt.out;
+  std::istringstream float_lines(flt.out);
+  for (const nlohmann::json* exact : {&j, &pull, &none}) {
+    std::string line;
+    std::getline(float_lines, line);
+    nlohmann::json f = nlohmann::json::parse(line);
+    EXPECT_EQ(f["arithmetic"], "float");
+    f.erase("arithmetic");
+    nlohmann::json primary = *exact;
+    primary["candidates"] = nlohmann::json::array();
+    for (const auto& c : (*exact)["candidates"])
+      if (c["kind"] == "primary") primary["candidates"].push_back(c);
+    EXPECT_EQ(f, primary);
+  }
+  Outcome exact_only = run("fineplan-float", "operators default 50 25 0");
+  EXPECT_EQ(exact_only.status, 2) << exact_only.out;
+  EXPECT_NE(exact_only.out.find("operators is a query of the exact build"), std::string::npos)
+      << exact_only.out;
   fs::remove_all(d);
 }
 
@@ -411,6 +445,22 @@ TEST(Cli, OutcomesAtTheGoalAndInABatch) {
   Outcome bad = run("fineplan", "outcomes default 50 25 0 1 0 q");
   EXPECT_EQ(bad.status, 2) << bad.out;
   EXPECT_NE(bad.out.find("TQ"), std::string::npos) << bad.out;
+  // The float build answers the same three, and says it is the float build.
+  Outcome flt = run_json("fineplan-float", "outcomes default --batch " + (d / "q.txt").string());
+  ASSERT_EQ(flt.status, 0) << flt.out;
+  std::istringstream float_lines(flt.out);
+  for (const nlohmann::json* exact : {&j, &pull, &slide}) {
+    std::string line;
+    std::getline(float_lines, line);
+    nlohmann::json f = nlohmann::json::parse(line);
+    EXPECT_EQ(f["arithmetic"], "float");
+    f.erase("arithmetic");
+    nlohmann::json primary = *exact;
+    primary["candidates"] = nlohmann::json::array();
+    for (const auto& c : (*exact)["candidates"])
+      if (c["kind"] == "primary") primary["candidates"].push_back(c);
+    EXPECT_EQ(f, primary);
+  }
   fs::remove_all(d);
 }
 
