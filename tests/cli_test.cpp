@@ -455,11 +455,7 @@ TEST(Cli, OutcomesAtTheGoalAndInABatch) {
     nlohmann::json f = nlohmann::json::parse(line);
     EXPECT_EQ(f["arithmetic"], "float");
     f.erase("arithmetic");
-    nlohmann::json primary = *exact;
-    primary["candidates"] = nlohmann::json::array();
-    for (const auto& c : (*exact)["candidates"])
-      if (c["kind"] == "primary") primary["candidates"].push_back(c);
-    EXPECT_EQ(f, primary);
+    EXPECT_EQ(f, *exact);
   }
   fs::remove_all(d);
 }
