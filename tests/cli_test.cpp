@@ -255,7 +255,23 @@ TEST(Cli, StatesListsEveryPrimaryStateWithItsNominalReactionCones) {
   ASSERT_EQ(r.status, 0) << r.out;
   auto topo = nlohmann::json::parse(c.out), j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["frame"], "gripper");
-  ASSERT_EQ(j["states"].size(), topo["states"].size());
+  // The primary states first, then the complementary ones (STATES.md S2),
+  // ids continuing.
+  ASSERT_GT(j["states"].size(), topo["states"].size());
+  for (std::size_t k = 0; k < j["states"].size(); ++k) {
+    const auto& s = j["states"][k];
+    EXPECT_EQ(s["id"].get<std::size_t>(), k);
+    EXPECT_EQ(s["kind"], k < topo["states"].size() ? "primary" : "complementary") << k;
+    if (k < topo["states"].size()) continue;
+    EXPECT_GE(s["contacts"].size(), 1u);
+    EXPECT_LE(s["contacts"].size(), 5u);
+    EXPECT_GE(s["pieces"].size(), 1u);
+    for (const auto& p : s["pieces"]) {
+      EXPECT_TRUE(p.contains("cell"));
+      EXPECT_EQ(p["orientations"].size(), 2u);
+    }
+    EXPECT_TRUE(s["sample"].is_null() || s["sample"].contains("x")) << s;
+  }
   // The goal (50, 25, 0): the block flush in the corner. The floor pushes up
   // along the block's bottom edge and the wall pushes right along its left
   // edge, so (0, 1, 0) and (1, 0, 0) are reaction directions there; nothing
@@ -297,6 +313,7 @@ TEST(Cli, StatesListsEveryPrimaryStateWithItsNominalReactionCones) {
   EXPECT_EQ(nominal, adjacency);
   Outcome table = run("fineplan", "states default --json /dev/null");
   EXPECT_NE(table.out.find("DGr_n"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("complementary states"), std::string::npos) << table.out;
   EXPECT_NE(table.out.find("possibly contiguous pairs"), std::string::npos) << table.out;
   fs::path d = temp_dir();
   write(d / "bad.yaml", kClockwise);
@@ -318,12 +335,18 @@ TEST(Cli, EstimateAtTheGoalAndInABatch) {
   auto j = nlohmann::json::parse(push.out);
   EXPECT_TRUE(j["significant"].get<bool>());
   EXPECT_FALSE(j["free_possible"].get<bool>());
-  bool found = false;
+  // The primary states first, then the complementary ones (ids after the
+  // primary states' 64).
+  bool found = false, complementary = false;
   for (const auto& c : j["candidates"]) {
-    EXPECT_EQ(c["kind"], "primary");
+    const bool primary = c["state"].get<int>() < 64;
+    EXPECT_EQ(c["kind"], primary ? "primary" : "complementary") << c;
+    EXPECT_TRUE(!complementary || !primary) << push.out;
+    complementary = complementary || !primary;
     found |= c["state"] == goal_state["id"] && c["contacts"] == goal_state["contacts"];
   }
   EXPECT_TRUE(found) << push.out;
+  EXPECT_TRUE(complementary) << push.out;
   auto pull = nlohmann::json::parse(run_json("fineplan", "estimate default 50 25 0 0 -5 0").out);
   EXPECT_TRUE(pull["candidates"].empty()) << pull;
   auto none = nlohmann::json::parse(run_json("fineplan", "estimate default 50 25 0 0 0 0").out);
@@ -345,7 +368,8 @@ TEST(Cli, EstimateAtTheGoalAndInABatch) {
   Outcome bad = run("fineplan", "estimate default 50 25 0 0 5 1x");
   EXPECT_EQ(bad.status, 2) << bad.out;
   EXPECT_NE(bad.out.find("TAU"), std::string::npos) << bad.out;
-  // The float build answers the same here, and says it is the float build.
+  // The float build answers the same here for the primary states (it does not
+  // list the complementary ones), and says it is the float build.
   Outcome flt = run_json("fineplan-float", "estimate default --batch " + (d / "q.txt").string());
   ASSERT_EQ(flt.status, 0) << flt.out;
   std::istringstream float_lines(flt.out);
@@ -355,7 +379,11 @@ TEST(Cli, EstimateAtTheGoalAndInABatch) {
     nlohmann::json f = nlohmann::json::parse(line);
     EXPECT_EQ(f["arithmetic"], "float");
     f.erase("arithmetic");
-    EXPECT_EQ(f, *exact);
+    nlohmann::json primary = *exact;
+    primary["candidates"] = nlohmann::json::array();
+    for (const auto& c : (*exact)["candidates"])
+      if (c["kind"] == "primary") primary["candidates"].push_back(c);
+    EXPECT_EQ(f, primary);
   }
   Outcome exact_only = run("fineplan-float", "operators default 50 25 0");
   EXPECT_EQ(exact_only.status, 2) << exact_only.out;
