@@ -14,7 +14,10 @@
 //    Ug and the robot's inside eps_pr, eps_phi_r (a fraction of both on the
 //    bounds). The estimate of the observation must list a state with the real
 //    contact set: zero misses. Real contact sets that no nominal primary state
-//    has are complementary states (not built yet): counted and reported.
+//    has are complementary states: counted and reported here (their estimate:
+//    tests/complementary_test.cpp). The float build (estimate_float) answers
+//    the same observations; its disagreements are counted and printed, and on
+//    block_corner (generic geometry) there are none.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -256,7 +259,7 @@ TEST_P(Estimate, TheRealContactSetIsAmongTheCandidates) {
                     ? static_cast<double>(n.candidates) / static_cast<double>(n.significant)
                     : 0.0)
             << " candidates), " << n.misses << " misses, " << n.complementary
-            << " real contact sets of no primary state (complementary, not built yet)\n";
+            << " real contact sets of no primary state (complementary: complementary_test)\n";
   std::cout << "[ estimate ] " << GetParam().name << ": float build: " << n.float_differ << " of "
             << n.significant << " candidate sets differ (" << n.float_missing << " states missing, "
             << n.float_extra << " extra), " << n.float_flags << " other answers differ\n";
