@@ -73,14 +73,10 @@ struct Case {
   std::vector<CellQuery> cell_queries;
 };
 
-double turn_rad(const Turn& t) {
-  return 2 * std::atan2(t.u.get_d(), t.w.get_d());
-}
-
 // The float build of the cell's predicate: cut_contains_float over its rotations.
 bool cell_contains_float(const ContactModel& model, const ContactEnvelope& e,
                          const EnvelopeCell& cell, double x, double y) {
-  return cut_contains_float(model, e, x, y, turn_rad(cell.theta.from), turn_rad(cell.theta.to),
+  return cut_contains_float(model, e, x, y, cell.theta.from.radians(), cell.theta.to.radians(),
                             cell.theta.whole);
 }
 

@@ -19,7 +19,7 @@ std::string decimal(const Rational& q, int digits = 12) {
 }
 
 double turn_degrees(const Turn& t) {
-  return 2 * std::atan2(t.u.get_d(), t.w.get_d()) * 180 / std::numbers::pi;
+  return t.radians() * 180 / std::numbers::pi;
 }
 
 std::string degrees_text(const Rational& radians_hi) {
@@ -375,8 +375,8 @@ void Figures::cuts_and_sections() {
         hi = 180;
         break;
       }
-      double a = 2 * std::atan2(s.extended.from.u.get_d(), s.extended.from.w.get_d());
-      double b = 2 * std::atan2(s.extended.to.u.get_d(), s.extended.to.w.get_d());
+      double a = s.extended.from.radians();
+      double b = s.extended.to.radians();
       if (b < a) b += 2 * std::numbers::pi;
       lo = std::min(lo, a * 180 / std::numbers::pi);
       hi = std::max(hi, b * 180 / std::numbers::pi);

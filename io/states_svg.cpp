@@ -42,7 +42,7 @@ double degrees(const Orientation& phi) {
 }
 
 double turn_degrees(const Turn& t) {
-  return 2 * std::atan2(t.u.get_d(), t.w.get_d()) * 180 / std::numbers::pi;
+  return t.radians() * 180 / std::numbers::pi;
 }
 
 std::string contact_names(const ContactModel& model, const std::vector<int>& ids) {

@@ -19,10 +19,6 @@ namespace {
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
-double turn_angle(const Turn& t) {
-  return 2 * std::atan2(t.u.get_d(), t.w.get_d());
-}
-
 // The counter-clockwise angle from a to b in [0, 2 pi).
 double ccw_extent(double a, double b) {
   double e = std::fmod(b - a, kTwoPi);
@@ -115,8 +111,8 @@ StateModel::StateModel(const ContactModel& model, const Topology& topo)
       if (r.whole) {
         fp.extent = -1;
       } else {
-        fp.from = turn_angle(r.from);
-        fp.extent = ccw_extent(fp.from, turn_angle(r.to));
+        fp.from = r.from.radians();
+        fp.extent = ccw_extent(fp.from, r.to.radians());
       }
       for (const ForceDomain::HalfSpace& h : o.force[i].halfspaces)
         fp.halfspaces.push_back(
@@ -195,7 +191,7 @@ StateModel::Estimate StateModel::estimate(const Rational& x, const Rational& y,
 StateModel::Estimate StateModel::estimate_float(const Rational& x, const Rational& y,
                                                 const Orientation& phi, const Vec3& g) const {
   const double xd = x.get_d(), yd = y.get_d();
-  const double phid = turn_angle(Turn::of(phi));
+  const double phid = Turn::of(phi).radians();
   const double g0 = g[0].get_d(), g1 = g[1].get_d(), g2 = g[2].get_d();
   const Task& task = model_.task();
   const double hf = task.uncertainty.force_threshold[0].get_d();

@@ -114,11 +114,6 @@ Orientation orientation_of(const Turn& t) {
   return Orientation::from_t(t.u / t.w);
 }
 
-// The angle of a rotation in (-pi, pi], as a double (for drawing only).
-double radians_of(const Turn& t) {
-  return 2 * std::atan2(t.u.get_d(), t.w.get_d());
-}
-
 // A short rational within `eps` of x.
 Rational near(double x, double eps) {
   return simplest_rational(Rational(x - eps), Rational(x + eps));
@@ -136,7 +131,7 @@ Orientation orientation_near(double a) {
 
 // Counter-clockwise extent from `from` to `to` in [0, 2 pi).
 double extent(const Turn& from, const Turn& to) {
-  double e = radians_of(to) - radians_of(from);
+  double e = to.radians() - from.radians();
   while (e < 0) e += 2 * std::numbers::pi;
   while (e >= 2 * std::numbers::pi) e -= 2 * std::numbers::pi;
   return e;
@@ -160,8 +155,8 @@ Orientation draw_orientation(const Task& task, const ContactEnvelope& env, Sampl
   end_sign = 0;
   if (env.spans.empty()) {
     if (task.orientation_window) {
-      const double lo = radians_of(Turn::of((*task.orientation_window)[0]));
-      const double hi = radians_of(Turn::of((*task.orientation_window)[1]));
+      const double lo = Turn::of((*task.orientation_window)[0]).radians();
+      const double hi = Turn::of((*task.orientation_window)[1]).radians();
       return orientation_near(s.uniform(lo, hi));
     }
     return orientation_near(s.uniform(-std::numbers::pi, std::numbers::pi));
@@ -170,7 +165,7 @@ Orientation draw_orientation(const Task& task, const ContactEnvelope& env, Sampl
       env.spans[static_cast<std::size_t>(s.below(static_cast<long>(env.spans.size())))];
   if (span.whole) return orientation_near(s.uniform(-std::numbers::pi, std::numbers::pi));
   const double x_lo = span.lo.extension.hi.get_d(), x_hi = span.hi.extension.hi.get_d();
-  const double lo = radians_of(span.lo.nominal);
+  const double lo = span.lo.nominal.radians();
   if (s.chance(2)) {
     const double width = extent(span.lo.nominal, span.hi.nominal);
     return orientation_near(lo - 2 * x_lo + s.uniform(0, width + 2 * x_lo + 2 * x_hi));
@@ -180,7 +175,7 @@ Orientation draw_orientation(const Task& task, const ContactEnvelope& env, Sampl
   const SpanEnd& end = hi_end ? span.hi : span.lo;
   if (s.chance(4)) return orientation_of(end.nominal);
   const double x = end.extension.hi.get_d();
-  return orientation_near(radians_of(end.nominal) + end_sign * s.uniform(-2 * x, 1.5 * x));
+  return orientation_near(end.nominal.radians() + end_sign * s.uniform(-2 * x, 1.5 * x));
 }
 
 // How far (radians, double) phi lies outside the contact's extended spans: 0
@@ -378,11 +373,10 @@ Counts run_draws(const Task& task, const ContactModel& env_model, const Envelope
         << "; outside them by " << orientation_excess(env, o) << " rad; position in CUl(phi_o): "
         << (cut_contains(env_model, env, p_o, arc_at(env, o)) ? "yes" : "no") << "\n";
       for (const EnvelopeSpan& sp : env.spans)
-        m << "  span (state " << sp.state << "): nominal [" << radians_of(sp.lo.nominal) << ", "
-          << radians_of(sp.hi.nominal) << "] rad, extensions " << sp.lo.extension.hi.get_d()
-          << " / " << sp.hi.extension.hi.get_d() << " rad, extended ["
-          << radians_of(sp.extended.from) << ", " << radians_of(sp.extended.to)
-          << "]; lo terms: " << sp.lo.terms[1] << ", " << sp.lo.terms[2]
+        m << "  span (state " << sp.state << "): nominal [" << sp.lo.nominal.radians() << ", "
+          << sp.hi.nominal.radians() << "] rad, extensions " << sp.lo.extension.hi.get_d() << " / "
+          << sp.hi.extension.hi.get_d() << " rad, extended [" << sp.extended.from.radians() << ", "
+          << sp.extended.to.radians() << "]; lo terms: " << sp.lo.terms[1] << ", " << sp.lo.terms[2]
           << "; hi terms: " << sp.hi.terms[1] << ", " << sp.hi.terms[2] << "\n";
       for (std::size_t o = 0; o < real_task.statics.size(); ++o)
         m << "  real static " << task.statics[o].name << ": "
@@ -428,7 +422,7 @@ ZeroCounts zero_tolerance_check(const Task& nominal, const Topology& topo, long 
     } else if (s.chance(4)) {
       phi = orientation_of(s.chance(2) ? span.lo.nominal : span.hi.nominal);
     } else {
-      phi = orientation_near(radians_of(span.lo.nominal) +
+      phi = orientation_near(span.lo.nominal.radians() +
                              s.uniform(0, extent(span.lo.nominal, span.hi.nominal)));
     }
     if (!in_window(zero, phi)) continue;
@@ -637,8 +631,8 @@ TEST(Containment, SpanEndAtAnAdjacentShortEdge) {
     const ContactEnvelope& env = cu.contacts[static_cast<std::size_t>(*c)];
     EXPECT_TRUE(envelope_contains(model, env, p.x, p.y, phi_o))
         << "real contact " << name << " at x = " << to_string(p.x) << ", y = " << to_string(p.y)
-        << ", t = " << phi_r.t_string() << " (" << radians_of(r)
-        << " rad), observed at t = " << phi_o.t_string() << " (" << radians_of(Turn::of(phi_o))
+        << ", t = " << phi_r.t_string() << " (" << r.radians()
+        << " rad), observed at t = " << phi_o.t_string() << " (" << Turn::of(phi_o).radians()
         << " rad), outside CU: the observed orientation is outside the extended spans by "
         << orientation_excess(env, Turn::of(phi_o)) << " rad\n"
         << normal_bounds_line(t, bounds, contact);

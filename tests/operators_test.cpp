@@ -51,10 +51,6 @@ constexpr int kWorlds = 2, kDrawsPerWorld = 30, kDirections = 6, kFloatGrid = 1,
 constexpr int kWorlds = 8, kDrawsPerWorld = 100, kDirections = 12, kFloatGrid = 3, kFloatDepth = 3;
 #endif
 
-double radians(const Turn& t) {
-  return 2 * std::atan2(t.u.get_d(), t.w.get_d());
-}
-
 TEST(SplitRange, SubRangesAreContiguousNarrowAndCoverTheRange) {
   const Rational step(1, 8);
   const double width = 2 * std::atan(0.125);
@@ -62,7 +58,7 @@ TEST(SplitRange, SubRangesAreContiguousNarrowAndCoverTheRange) {
   std::vector<TurnRange> subs = split_range(whole, step);
   double total = 0;
   for (std::size_t i = 0; i < subs.size(); ++i) {
-    double e = radians(subs[i].to) - radians(subs[i].from);
+    double e = subs[i].to.radians() - subs[i].from.radians();
     if (e < 0) e += 2 * std::numbers::pi;
     EXPECT_LE(e, width + 1e-12);
     total += e;
@@ -79,8 +75,8 @@ TEST(SplitRange, SubRangesAreContiguousNarrowAndCoverTheRange) {
   // The ends moved outward (to short rationals) by at most 2e-6 rad.
   EXPECT_TRUE(turn_in(subs.front(), r.from));
   EXPECT_TRUE(turn_in(subs.back(), r.to));
-  EXPECT_LT(radians(r.from) - radians(subs.front().from), 3e-6);
-  EXPECT_LT(radians(subs.back().to) - radians(r.to), 3e-6);
+  EXPECT_LT(r.from.radians() - subs.front().from.radians(), 3e-6);
+  EXPECT_LT(subs.back().to.radians() - r.to.radians(), 3e-6);
   // An event: one sub-range.
   EXPECT_EQ(split_range({r.from, r.from, false}, step).size(), 1U);
 }
@@ -148,16 +144,29 @@ TEST(GroupB, PhaseTwoAgreesWithTheQuadraticProgram) {
   EXPECT_GT(out, 300);
 }
 
+// The default task's operator sets, built once for the tests below (lazily,
+// state by state), and its goal state (50, 25, 0).
+struct DefaultTask {
+  Task task = parse_task(default_task_text(), "default");
+  ContactModel model{task};
+  Topology topo = topology(model);
+  StateModel states{model, topo};
+  OperatorModel ops{model, topo, states.cur()};
+  int goal = locate(model, topo, Rational(50), Rational(25), Orientation::from_t(0)).state;
+};
+
+const DefaultTask& default_task() {
+  static const DefaultTask d;
+  return d;
+}
+
 TEST(OutcomeSphere, EveryDirectionOfATriangleHasItsOutcomesInTheLabel) {
   // The default task's goal state and its neighbours: the label of a triangle
   // holds the phase-2 outcomes of its vertices and of positive combinations of
   // them (exact membership, an independent path: OperatorModel::outcomes).
-  const Task task = parse_task(default_task_text(), "default");
-  const ContactModel model(task);
-  const Topology topo = topology(model);
-  const StateModel states(model, topo);
-  const OperatorModel ops(model, topo, states.cur());
-  const int goal = locate(model, topo, Rational(50), Rational(25), Orientation::from_t(0)).state;
+  const DefaultTask& d = default_task();
+  const OperatorModel& ops = d.ops;
+  const int goal = d.goal;
   ASSERT_GE(goal, 0);
   std::mt19937_64 rng(66);
   std::uniform_int_distribution<long> w(0, 4);
@@ -207,15 +216,12 @@ TEST(FloatBuild, OutcomesAgreeWithTheExactOnesOrAreCounted) {
   // integers with the cones' primitive integer vectors, exact in double
   // while those stay below 2^50; phase 2 rounds square roots and quotients,
   // and an exact tie (the ellipsoid E(t) touching a cone) can go either way.
-  const Task task = parse_task(default_task_text(), "default");
-  const ContactModel model(task);
-  const Topology topo = topology(model);
-  const StateModel states(model, topo);
-  const OperatorModel ops(model, topo, states.cur());
-  const int goal = locate(model, topo, Rational(50), Rational(25), Orientation::from_t(0)).state;
+  const DefaultTask& d = default_task();
+  const OperatorModel& ops = d.ops;
+  const int goal = d.goal;
   ASSERT_GE(goal, 0);
   std::vector<int> ids{goal};
-  for (int n : topo.states.graph.neighbours(goal)) ids.push_back(n);
+  for (int n : d.topo.states.graph.neighbours(goal)) ids.push_back(n);
   std::vector<Vec3> grid, sphere;
   for (int x = -kFloatGrid; x <= kFloatGrid; ++x)
     for (int y = -kFloatGrid; y <= kFloatGrid; ++y)

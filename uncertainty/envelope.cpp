@@ -30,13 +30,9 @@ bool span_meets(const PrimaryState& s, const OrientationValue& v) {
   return above_lo && below_hi;
 }
 
-double turn_radians(const Turn& t) {
-  return 2 * std::atan2(t.u.get_d(), t.w.get_d());
-}
-
 // Counter-clockwise extent from `from` to `to` in [0, 2 pi).
 double extent(const Turn& from, const Turn& to) {
-  double e = turn_radians(to) - turn_radians(from);
+  double e = to.radians() - from.radians();
   while (e < 0) e += 2 * std::numbers::pi;
   while (e >= 2 * std::numbers::pi) e -= 2 * std::numbers::pi;
   return e;
@@ -535,7 +531,7 @@ bool envelope_contains_float(const ContactModel& model, const ContactEnvelope& e
   bool in_range = false;
   for (const EnvelopeSpan& s : env.spans)
     in_range = in_range || s.extended.whole ||
-               in_arc(phi, turn_radians(s.extended.from), turn_radians(s.extended.to));
+               in_arc(phi, s.extended.from.radians(), s.extended.to.radians());
   if (!in_range) return false;
   const double E = env.whole_turn ? std::numbers::pi : 2 * std::atan(env.tau.get_d());
   return cut_contains_float(model, env, x, y, phi - E, phi + E, env.whole_turn);

@@ -28,6 +28,9 @@ Point2 Turn::apply(const Point2& v) const {
 Point2 Turn::direction() const {
   return {w * w - u * u, 2 * u * w};
 }
+double Turn::radians() const {
+  return 2 * std::atan2(u.get_d(), w.get_d());
+}
 
 // Why the candidates suffice. f(theta) = dist^2(z(theta), S), z = c + R(theta) v
 // on the circle of radius rho = |v| about c, S the segment: the squared

@@ -39,6 +39,9 @@ struct Turn {
   Point2 apply(const Point2& v) const;
   // The full-angle direction (cos, sin) scaled by w^2 + u^2: (w^2 - u^2, 2uw).
   Point2 direction() const;
+  // Its angle in radians, in double (2 atan2(u, w)): for pictures, the float
+  // builds and test output, never for a decision of the exact build.
+  double radians() const;
 };
 
 // A closed range of rotations, counter-clockwise from `from` to `to` (less
