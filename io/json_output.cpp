@@ -19,6 +19,18 @@ nlohmann::json contacts_json(const ContactModel& model, const std::vector<int>& 
   return out;
 }
 
+nlohmann::json outcomes_json(const ContactModel& model, const Topology& topo, const Outcomes& o) {
+  nlohmann::json list = nlohmann::json::array();
+  if (o.self) list.push_back("self");
+  if (o.free) list.push_back("free");
+  for (int id : o.states)
+    list.push_back(
+        {{"state", id},
+         {"contacts",
+          contacts_json(model, topo.states.states[static_cast<std::size_t>(id)].contacts)}});
+  return list;
+}
+
 nlohmann::json classification_json(const ContactModel& model, const Classification& c,
                                    const Orientation& phi) {
   return {{"class", to_string(c.kind)},

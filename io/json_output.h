@@ -6,11 +6,16 @@
 
 #include "cspace/classify.h"
 #include "cspace/slice.h"
+#include "cspace/topology.h"
 #include "io/exact_json.h"
+#include "states/operators.h"
 
 namespace fineplan {
 
 nlohmann::json contacts_json(const ContactModel& model, const std::vector<int>& ids);
+// A phase-2 outcome set as `fineplan outcomes` writes it: "self", "free",
+// then {"state": ID, "contacts": [...]} per state.
+nlohmann::json outcomes_json(const ContactModel& model, const Topology& topo, const Outcomes& o);
 
 nlohmann::json classification_json(const ContactModel& model, const Classification& c,
                                    const Orientation& phi);

@@ -5,6 +5,7 @@
 #include <cstddef>
 
 #include "kernel/certified.h"
+#include "uncertainty/cell_region.h"
 #include "uncertainty/swept_arc.h"
 
 namespace fineplan {
@@ -22,6 +23,32 @@ bool within(const Turn& a, const Turn& b, const Rational& step) {
 
 Rational norm2(const Vec3& v) {
   return dot3(v, v);
+}
+
+// Can the contact set be realized under the deviations of CUr at some real
+// gripper orientation of `sub` (STATES.md D9: D(CB) on the sub-piece)? False
+// only when certified: the contacts' regions over the sub-range (their
+// swept cuts over `sub` widened by each contact's tau, as a cell's region,
+// supersets of the union of the cuts) have an empty intersection. Touching
+// regions count as meeting.
+bool may_realize(const ContactModel& model, const Envelopes& cur, const std::vector<int>& contacts,
+                 const TurnRange& sub) {
+  if (contacts.size() < 2 || sub.whole) return true;
+  std::optional<CellRegion> acc;
+  for (int h : contacts) {
+    const ContactEnvelope& env = cur.contacts[static_cast<std::size_t>(h)];
+    if (env.whole_turn) return true;
+    const TurnRange theta{sub.from.turned(-env.tau), sub.to.turned(env.tau), false};
+    CellRegion r = swept_segment_region(contact_sweep(model, env, theta), cur.requested_slack);
+    if (!acc) {
+      acc = std::move(r);
+      continue;
+    }
+    CellRegion next = intersection(*acc, r);
+    if (next.is_empty()) return acc->touches_or_intersects(r);
+    acc = std::move(next);
+  }
+  return true;
 }
 
 // sum p_i^2 e_i^2: |P e|^2.
@@ -228,6 +255,10 @@ StateOperators& OperatorModel::pieces_of(int id) const {
   so.contacts = s.contacts;
   for (const StatePiece& p : realization_pieces(topo_, cur_, s.id)) {
     for (const TurnRange& sub : split_range(p.range, Rational(1, 8))) {
+      if (!may_realize(model_, cur_, s.contacts, sub)) {
+        ++stats_.unrealizable;
+        continue;
+      }
       OperatorPiece op;
       op.range = sub;
       std::vector<Vec3> all;
@@ -523,9 +554,25 @@ void subdivide(const std::array<Vec3, 3>& t, int depth, std::vector<std::array<V
 
 }  // namespace
 
-std::vector<SphereTriangle> outcome_sphere(const OperatorModel& ops, int state, int depth) {
+Outcomes triangle_outcomes(const OperatorModel& ops, int state, const std::array<Vec3, 3>& tri) {
   const StateOperators& so = ops.state(state);
   const VelocityUncertainty& p = ops.velocity();
+  Outcomes possible;
+  possible.self = !std::all_of(so.pieces.begin(), so.pieces.end(), [&](const OperatorPiece& pc) {
+    return balance_out(pc.reaction, tri, p);
+  });
+  possible.free = !std::all_of(so.pieces.begin(), so.pieces.end(), [&](const OperatorPiece& pc) {
+    return std::any_of(pc.normals.begin(), pc.normals.end(),
+                       [&](const std::optional<Cone>& n) { return n && cone_out(*n, tri, p); });
+  });
+  for (const Transition& tr : so.transitions)
+    if ((tr.whole || !cone_out(tr.generators, tri, p)) &&
+        (possible.states.empty() || possible.states.back() != tr.to))
+      possible.states.push_back(tr.to);
+  return possible;
+}
+
+std::vector<std::array<Vec3, 3>> sphere_triangles(int depth) {
   std::vector<std::array<Vec3, 3>> tris;
   for (int sx : {1, -1})
     for (int sy : {1, -1})
@@ -535,26 +582,14 @@ std::vector<SphereTriangle> outcome_sphere(const OperatorModel& ops, int state, 
         if (sx * sy * sz < 0) std::swap(t[1], t[2]);  // counter-clockwise from outside
         subdivide(t, depth, tris);
       }
+  return tris;
+}
+
+std::vector<SphereTriangle> outcome_sphere(const OperatorModel& ops, int state, int depth) {
+  const std::vector<std::array<Vec3, 3>> tris = sphere_triangles(depth);
   std::vector<SphereTriangle> out;
   out.reserve(tris.size());
-  for (const auto& tri : tris) {
-    SphereTriangle st;
-    st.vertices = tri;
-    st.possible.self =
-        !std::all_of(so.pieces.begin(), so.pieces.end(),
-                     [&](const OperatorPiece& pc) { return balance_out(pc.reaction, tri, p); });
-    st.possible.free =
-        !std::all_of(so.pieces.begin(), so.pieces.end(), [&](const OperatorPiece& pc) {
-          return std::any_of(
-              pc.normals.begin(), pc.normals.end(),
-              [&](const std::optional<Cone>& n) { return n && cone_out(*n, tri, p); });
-        });
-    for (const Transition& tr : so.transitions)
-      if ((tr.whole || !cone_out(tr.generators, tri, p)) &&
-          (st.possible.states.empty() || st.possible.states.back() != tr.to))
-        st.possible.states.push_back(tr.to);
-    out.push_back(std::move(st));
-  }
+  for (const auto& tri : tris) out.push_back({tri, triangle_outcomes(ops, state, tri)});
   return out;
 }
 

@@ -11,7 +11,10 @@
 // the real orientations where the state can be realized under deviation),
 // each sub-piece at most 2 atan(1/8) (about 14.25 degrees) wide, as
 // world-frame cones (reaction.h's world_contact_reaction: the lever turned
-// along arcs held by their hull triangles, the arc-hull lemma):
+// along arcs held by their hull triangles, the arc-hull lemma). A sub-piece on
+// which the state's contact set is certainly not realizable (the intersection
+// of its contacts' CUr regions over the sub-range is empty; STATES.md D9) is
+// dropped. The cones:
 // N_h: the world-frame cone of contact h's C-surface normals under deviation
 // (mu = 0); DGr^W: the world-frame cone of the state's reaction forces (with
 // friction).
@@ -140,6 +143,7 @@ class OperatorModel {
 
   struct Stats {
     long pieces = 0, transitions = 0, degenerate = 0;
+    long unrealizable = 0;  // sub-pieces dropped: D(CB) certified empty on them
   };
   // Builds every state first.
   const Stats& stats() const;
@@ -181,5 +185,14 @@ struct SphereTriangle {
   Outcomes possible;
 };
 std::vector<SphereTriangle> outcome_sphere(const OperatorModel& ops, int state, int depth);
+
+// The triangles of outcome_sphere at `depth`, in its order (the same for
+// every state).
+std::vector<std::array<Vec3, 3>> sphere_triangles(int depth);
+
+// The label of one spherical triangle (vertices counter-clockwise seen from
+// outside, spanning less than a hemisphere) as outcome_sphere gives it: the
+// phase-2 outcomes not certified impossible on the whole triangle.
+Outcomes triangle_outcomes(const OperatorModel& ops, int state, const std::array<Vec3, 3>& tri);
 
 }  // namespace fineplan

@@ -65,14 +65,7 @@ class Outcomes final : public Command {
     const OperatorModel& ops = engine.operators();
     const fineplan::Outcomes o = Policy::exact ? ops.outcomes(state, q.t, Phase::Two)
                                                : ops.outcomes_float(state, q.t, Phase::Two);
-    nlohmann::json list = nlohmann::json::array();
-    if (o.self) list.push_back("self");
-    if (o.free) list.push_back("free");
-    for (int id : o.states)
-      list.push_back(
-          {{"state", id},
-           {"contacts",
-            contacts_json(model, topo.states.states[static_cast<std::size_t>(id)].contacts)}});
+    const nlohmann::json list = outcomes_json(model, topo, o);
     nlohmann::json out = {
         {"state",
          {{"id", state},
