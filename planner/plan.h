@@ -1,0 +1,111 @@
+// The complete contingent plan of a task (thesis 6.2, STATES.md P1-P6, P9;
+// DESIGN §8), first version: a universal plan over the primary states.
+//
+// Task model (DG-Nom, P2): for every primary state the sphere of commanded
+// directions cut into the spherical triangles of outcome_sphere (depth D),
+// each labelled with its phase-2 possible outcomes (self, free, contiguous
+// states; certified on the whole triangle). An arc E -> E' exists when some
+// triangle of E may lead to E'; it is nominal when G-Nom joins the states.
+//
+// Nodes (P6, P7): what the executor can tell apart. The node of a primary
+// state E that is not final holds E and every primary state that is
+// configuration-confusable with it (states/confusable.h; a superset of what
+// `estimate` can return with E true, whatever the force), final states left
+// out: the executor stops as soon as a final state is a candidate
+// (planner/final_states.h). A direction serves the node when it serves every
+// state of it: on the node's triangle no state may stick (self: static
+// equilibrium away from the goal, a hard circuit of one state) or lose
+// contact (free), and every state it may reach must be final or have a node
+// in the plan. The node's outcomes are the union of its states' labels.
+//
+// Search: planner/strong_cyclic.h over those nodes; each node's direction is
+// the centre (the sum of the primitive vertices) of a triangle that leads one
+// step closer to the goal, with the fewest outcomes, then the largest margin:
+// the certified angular distance from the direction to the triangle's sides,
+// a lower bound on its distance to the boundary of its outcome region (held
+// exactly as sin^2 of the angle).
+//
+// Initial states: every primary state that is not final (a universal plan);
+// the certified approach from the task's start (P3) is not built yet.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "planner/final_states.h"
+#include "planner/strong_cyclic.h"
+#include "states/confusable.h"
+#include "states/operators.h"
+
+namespace fineplan {
+
+struct PlanOptions {
+  int depth = 3;        // each octant of the sphere cut into 4^depth triangles
+  int max_repeats = 3;  // the supervisor's bound on each soft circuit
+};
+
+struct PlanNode {
+  int id = -1;                  // the state the node is named after
+  std::vector<int> candidates;  // its states (ascending), final states left out
+  int triangle = -1;            // index into the sphere's triangles
+  std::array<Vec3, 3> vertices;
+  Vec3 direction;        // (t_x, t_y, t_q), world frame, q = rho phi
+  Rational margin_sin2;  // sin^2 of the certified angular margin
+  // Per candidate, its triangle label (the certificate); `outcomes` their
+  // union (self and free false in a plan).
+  std::vector<Outcomes> labels;
+  Outcomes outcomes;
+  std::vector<int> next;  // the nodes (non-final outcome states) it may lead to
+  int distance = -1;      // steps to the goal on the shortest path
+};
+
+// Why a node has no direction: its best triangle and what blocks it.
+struct NodeBlock {
+  int node = -1;
+  int triangle = -1;
+  Vec3 direction;
+  std::vector<int> sticks;   // candidates that may stay (self)
+  std::vector<int> frees;    // candidates that may lose contact
+  std::vector<int> outside;  // outcome states without a node in the plan
+};
+
+struct PlanCircuit {
+  std::vector<int> nodes;
+  bool closed = false;  // a hard circuit (never in a plan the search returns)
+};
+
+struct TaskPlan {
+  FinalStates finals;
+  int depth = 0, max_repeats = 0;
+  std::vector<std::array<Vec3, 3>> sphere;  // the triangles (shared by every state)
+  std::vector<PlanNode> nodes;              // the covered nodes, by id
+  std::vector<int> uncovered;               // non-final states without a direction
+  std::vector<NodeBlock> blocks;            // one per uncovered state
+  std::vector<PlanCircuit> circuits;        // soft circuits of the plan
+  // DG-Nom: per state, its possible outcomes over the whole sphere (the
+  // union of its triangle labels).
+  std::vector<Outcomes> dgnom;
+  bool complete() const { return uncovered.empty(); }
+};
+
+// Progress: called with (done, total) while the states' spheres are labelled.
+TaskPlan plan_task(const StateModel& states, const OperatorModel& ops, const Confusable& confusable,
+                   const PlanOptions& options,
+                   const std::function<void(int, int)>& progress = nullptr);
+
+// The node of each non-final state: the state and its configuration-
+// confusable primary states, final ones left out (ascending).
+std::vector<std::vector<int>> node_candidates(const StateModel& states,
+                                              const Confusable& confusable,
+                                              const FinalStates& finals);
+
+// sin^2 of the angular distance from t (inside the triangle) to the nearest of
+// the triangle's three great circles.
+Rational margin_sin2(const Vec3& t, const std::array<Vec3, 3>& tri);
+
+// Is t in the closed spherical triangle (counter-clockwise from outside)?
+bool in_triangle(const Vec3& t, const std::array<Vec3, 3>& tri);
+
+}  // namespace fineplan
