@@ -22,7 +22,9 @@ set(FINEPLAN_APP_SOURCES
   commands/states.cpp
   commands/estimate.cpp
   commands/outcomes.cpp
-  commands/operators.cpp)
+  commands/operators.cpp
+  commands/plan.cpp
+  commands/verify.cpp)
 function(fineplan_app name policy)
   add_executable(${name} ${FINEPLAN_APP_SOURCES})
   target_link_libraries(${name} PRIVATE fineplan::io CLI11::CLI11 Threads::Threads)

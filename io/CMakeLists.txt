@@ -4,7 +4,7 @@
 # uncertainty <- states <- io <- apps): nothing in them includes io/, a serializer or
 # yaml-cpp (docs/decisions/0012).
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-fineplan_library(io SOURCES ${IO_SOURCES} DEPS fineplan::states nlohmann_json::nlohmann_json)
+fineplan_library(io SOURCES ${IO_SOURCES} DEPS fineplan::planner nlohmann_json::nlohmann_json)
 # yaml-cpp only behind io/task_yaml.cpp (the reader); tests that read
 # expectation files link it themselves.
 target_link_libraries(fineplan_io PRIVATE yaml-cpp)

@@ -22,6 +22,8 @@
 #include <string>
 #include <thread>
 
+#include "tests/support/sanitized.h"
+
 extern char** environ;
 
 namespace {
@@ -54,6 +56,13 @@ fs::path temp_dir() {
   fs::path d = fs::temp_directory_path() / ("fineplan_cli_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
+}
+
+std::string read_default_task() {
+  std::ifstream in(fs::path(FINEPLAN_EXAMPLES) / "block_corner.yaml");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 void write(const fs::path& p, const std::string& text) {
@@ -499,6 +508,54 @@ TEST(Cli, OperatorsPartitionsTheDirectionsOfTheGoalState) {
   fs::remove_all(d);
 }
 
+TEST(Cli, PlanAndVerifyOnTheDefaultTask) {
+  fs::path d = temp_dir();
+  // A goal that leaves the configuration free is refused before any work,
+  // and nothing is written.
+  const fs::path flat = d / "flat.yaml";
+  {
+    std::string text = read_default_task();
+    write(flat,
+          text.substr(0, text.find("goal:")) + "goal: {contacts: [v0/corner.e2, v1/corner.e2]}\n");
+  }
+  const std::string json = (d / "plan.json").string(), dot = (d / "plan.dot").string();
+  Outcome refused = run("fineplan", "plan " + flat.string() + " --json " + json);
+  EXPECT_EQ(refused.status, 2) << refused.out;
+  EXPECT_NE(refused.out.find("does not determine the configuration"), std::string::npos)
+      << refused.out;
+  EXPECT_FALSE(fs::exists(json));
+#ifdef FINEPLAN_SANITIZED
+  GTEST_SKIP() << "the plan of the default task takes minutes under the sanitizers "
+                  "(tests/plan_test.cpp runs the planner there)";
+#endif
+  // No complete plan with the thesis's operator sets: exit 3, every node
+  // listed with what blocks it, the plan file and its graph written.
+  Outcome r = run("fineplan", "plan default --depth 1 --json " + json + " --dot " + dot);
+  EXPECT_EQ(r.status, 3) << r.out;
+  EXPECT_NE(r.out.find("no complete plan"), std::string::npos) << r.out;
+  std::ifstream in(json);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["format"], "fineplan-plan 1");
+  EXPECT_FALSE(j["complete"].get<bool>());
+  EXPECT_EQ(j["goal_nodes"], nlohmann::json::array({27}));
+  EXPECT_EQ(j["uncovered"].size(), 63U);
+  EXPECT_EQ(j["dgnom"].size(), 64U);
+  EXPECT_TRUE(fs::exists(dot));
+  // verify: the incomplete plan is invalid (exit 3) with its first false
+  // claim; a file that is not JSON is bad input (exit 2).
+  Outcome v = run("fineplan", "verify default " + json, "2>/dev/null");
+  EXPECT_EQ(v.status, 3) << v.out;
+  const auto vj = nlohmann::json::parse(v.out);
+  EXPECT_FALSE(vj["valid"].get<bool>());
+  EXPECT_NE(vj["first_false_claim"].get<std::string>().find("has no node"), std::string::npos)
+      << v.out;
+  write(d / "junk.json", "{ not json");
+  Outcome junk = run("fineplan", "verify default " + (d / "junk.json").string());
+  EXPECT_EQ(junk.status, 2) << junk.out;
+  EXPECT_NE(junk.out.find("not JSON"), std::string::npos) << junk.out;
+  fs::remove_all(d);
+}
+
 TEST(Cli, LocateTheGoal) {
   Outcome r = run_json("fineplan", "locate default 50 25 0");
   ASSERT_EQ(r.status, 0) << r.out;
@@ -696,6 +753,24 @@ TEST(Cli, JsonNamingADirectoryIsRefusedAndLeavesNoTemporary) {
 
 TEST(Cli, StatesDrawsDrDcDgrAndDg) {
   fs::path d = temp_dir();
+  // A --svg path in a missing folder: exit 2 and nothing written.
+  Outcome bad = run("fineplan", "states default --json " + (d / "t.json").string() + " --svg " +
+                                    (d / "missing" / "svg").string());
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_FALSE(fs::exists(d / "t.json"));
+  EXPECT_FALSE(fs::exists(d / "missing"));
+  // --svg naming a file: refused too.
+  write(d / "afile", "keep");
+  Outcome file = run("fineplan", "states default --svg " + (d / "afile").string());
+  EXPECT_EQ(file.status, 2) << file.out;
+  EXPECT_EQ(read_text(d / "afile"), "keep");
+  EXPECT_TRUE(temporaries_in(d).empty());
+#ifdef FINEPLAN_SANITIZED
+  // The whole run takes minutes under the sanitizers, and Cli.States runs the
+  // same command there; the refusals above are the part kept.
+  fs::remove_all(d);
+  GTEST_SKIP() << "the pictures of the default task's states are drawn in the release tests";
+#endif
   Outcome r = run("fineplan", "states default --json " + (d / "s.json").string() + " --svg " +
                                   (d / "svg").string());
   ASSERT_EQ(r.status, 0) << r.out;
@@ -730,18 +805,6 @@ TEST(Cli, StatesDrawsDrDcDgrAndDg) {
     EXPECT_NE(text.find("</svg>"), std::string::npos) << name;
     EXPECT_GT(text.size(), 1000u) << name;
   }
-  // A --svg path in a missing folder: exit 2 and nothing written.
-  Outcome bad = run("fineplan", "states default --json " + (d / "t.json").string() + " --svg " +
-                                    (d / "missing" / "svg").string());
-  EXPECT_EQ(bad.status, 2) << bad.out;
-  EXPECT_FALSE(fs::exists(d / "t.json"));
-  EXPECT_FALSE(fs::exists(d / "missing"));
-  // --svg naming a file: refused too.
-  write(d / "afile", "keep");
-  Outcome file = run("fineplan", "states default --svg " + (d / "afile").string());
-  EXPECT_EQ(file.status, 2) << file.out;
-  EXPECT_EQ(read_text(d / "afile"), "keep");
-  EXPECT_TRUE(temporaries_in(d).empty());
   fs::remove_all(d);
 }
 

@@ -3,7 +3,8 @@
 # contact-space topology of the embedded default task (examples/block_corner.yaml)
 # over its orientation window — critical orientations, cells, primary states,
 # G-Nom — with pictures, the uncertainty envelopes of every contact, and the
-# table of the states with their nominal reaction cones (chapter 5), into out/.
+# table of the states with their nominal reaction cones (chapter 5), and the
+# search for a plan (chapter 6) with its check, into out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/deps.sh
@@ -20,8 +21,20 @@ build/release/apps/fineplan states default --json out/states.json --svg out/stat
 echo "what pushing into the corner (-1, -1, 0) can do at the goal:"
 build/release/apps/fineplan outcomes default 50 25 0 -1 -1 0
 build/release/apps/fineplan operators default 50 25 0 --json out/operators.json --svg out/operators.svg
+# The plan and its independent check. Exit 3 (no complete plan, or an invalid
+# plan) is an answer, not a failure of the job: the default task has no plan yet
+# (docs/decisions/0019); the table says which nodes are blocked and why.
+echo "the plan of the default task (chapter 6), and its check:"
+status=0
+build/release/apps/fineplan plan default --json out/plan.json --dot out/plan.dot --svg out/plan.svg ||
+  status=$?
+[ "$status" -eq 0 ] || [ "$status" -eq 3 ] || exit "$status"
+status=0
+build/release/apps/fineplan verify default out/plan.json || status=$?
+[ "$status" -eq 0 ] || [ "$status" -eq 3 ] || exit "$status"
 echo "fineplan: topology in out/cspace.json; G-Nom in out/gnom.svg; slices in out/cspace/;"
 echo "          envelopes and cell regions in out/uncertainty.json; pictures in out/uncertainty/;"
 echo "          states, their reaction cones, force domains and confusable pairs in out/states.json;"
 echo "          their pictures (DR / DC, DGr, DG) in out/states/; the goal state's directions by"
-echo "          possible outcome in out/operators.json and out/operators.svg"
+echo "          possible outcome in out/operators.json and out/operators.svg; the plan (or why"
+echo "          there is none) in out/plan.json, its graph in out/plan.dot and out/plan.svg"

@@ -45,5 +45,7 @@ std::unique_ptr<Command> make_states();
 std::unique_ptr<Command> make_estimate();
 std::unique_ptr<Command> make_outcomes();
 std::unique_ptr<Command> make_operators();
+std::unique_ptr<Command> make_plan();
+std::unique_ptr<Command> make_verify();
 
 }  // namespace fineplan::cli

@@ -18,6 +18,8 @@ std::vector<std::unique_ptr<Command>> all_commands() {
   out.push_back(make_estimate());
   out.push_back(make_outcomes());
   out.push_back(make_operators());
+  out.push_back(make_plan());
+  out.push_back(make_verify());
   return out;
 }
 
