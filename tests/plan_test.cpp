@@ -16,7 +16,8 @@
 //     that may stick, a confusable state left out, wrong goal nodes), and a
 //     plan without every node is rejected for the state it misses.
 // Under the sanitizers: depth 1 and no confusable pairs (nodes of one state),
-// the same assertions.
+// the same assertions. Each test builds only what it needs (ctest runs every
+// test in a process of its own): the plan is built by one test.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -46,27 +47,45 @@ constexpr int kDepth = 1;
 constexpr int kDepth = 2;
 #endif
 
-struct World {
+// What each test needs, built once per test process (ctest runs each test in
+// a process of its own): the contact space only, the states and operator
+// sets, the confusable pairs, the plan.
+struct Space {
   ContactModel model{parse_task(default_task_text(), "default")};
   Topology topo = topology(model);
+  FinalStates finals = final_states(model, topo);
+};
+
+struct World : Space {
   StateModel states{model, topo};
   OperatorModel ops{model, topo, states.cur()};
+  std::vector<std::array<Vec3, 3>> sphere = sphere_triangles(kDepth);
 #ifdef FINEPLAN_SANITIZED
   Confusable confusable;  // none: every node one state
 #else
   Confusable confusable = confusable_states(states);
 #endif
-  TaskPlan plan = plan_task(states, ops, confusable, PlanOptions{kDepth, 3});
 };
+
+const Space& space() {
+  static const Space s;
+  return s;
+}
 
 const World& world() {
   static const World w;
   return w;
 }
 
+const TaskPlan& default_plan() {
+  static const TaskPlan plan =
+      plan_task(world().states, world().ops, world().confusable, PlanOptions{kDepth, 3});
+  return plan;
+}
+
 TEST(FinalStates, TheGoalStateAndEveryStateHoldingItsContacts) {
-  const World& w = world();
-  const FinalStates& f = w.plan.finals;
+  const Space& w = space();
+  const FinalStates& f = w.finals;
   const int located =
       locate(w.model, w.topo, Rational(50), Rational(25), Orientation::from_t(0)).state;
   EXPECT_EQ(f.goal_state, located);
@@ -111,32 +130,16 @@ TEST(FinalStates, GoalsThatDoNotDetermineTheConfigurationAreRefused) {
                 "v1/corner.e2, v3/corner.e3]}"),
       "variant"));
   const Topology topo = topology(model);
-  EXPECT_EQ(final_states(model, topo).states, world().plan.finals.states);
+  EXPECT_EQ(final_states(model, topo).states, space().finals.states);
   std::string text = default_task_text();
   text = text.substr(0, text.find("goal:"));
   const ContactModel none(parse_task(text, "variant"));
   EXPECT_THROW((void)final_states(none, topology(none)), GoalRefused);
 }
 
-TEST(DgNom, ArcsArePossiblyContiguousPairs) {
-  const World& w = world();
-  std::set<std::pair<int, int>> pairs;
-  for (const Contiguity& c : possible_contiguity(w.states)) {
-    pairs.insert({c.lower, c.upper});
-    pairs.insert({c.upper, c.lower});
-  }
-  long arcs = 0;
-  for (Index s = 0; s < w.plan.dgnom.size(); ++s)
-    for (int t : w.plan.dgnom[s].states) {
-      EXPECT_TRUE(pairs.count({static_cast<int>(s), t})) << "s" << s << " -> s" << t;
-      ++arcs;
-    }
-  EXPECT_GT(arcs, 0);
-}
-
 TEST(Plan, TheDefaultTaskHasNoPlanAndEveryReasonHolds) {
   const World& w = world();
-  const TaskPlan& plan = w.plan;
+  const TaskPlan& plan = default_plan();
   EXPECT_FALSE(plan.complete());
   const int n = w.ops.size();
   std::vector<char> final(static_cast<Index>(n));
@@ -174,14 +177,45 @@ TEST(Plan, TheDefaultTaskHasNoPlanAndEveryReasonHolds) {
       EXPECT_EQ(covered.count(t), 0U);
     }
   }
+  // DG-Nom: its arcs are possibly contiguous pairs.
+  std::set<std::pair<int, int>> pairs;
+  for (const Contiguity& c : possible_contiguity(w.states)) {
+    pairs.insert({c.lower, c.upper});
+    pairs.insert({c.upper, c.lower});
+  }
+  long arcs = 0;
+  for (Index s = 0; s < plan.dgnom.size(); ++s)
+    for (int t : plan.dgnom[s].states) {
+      EXPECT_TRUE(pairs.count({static_cast<int>(s), t})) << "s" << s << " -> s" << t;
+      ++arcs;
+    }
+  EXPECT_GT(arcs, 0);
+  // The plan file: its claims survive the JSON round trip.
+  const nlohmann::json j = plan_json(w.model, w.topo, plan);
+  for (const char* key : {"approach", "nodes", "goal_nodes", "circuits", "certificate"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["uncovered"].size(), plan.uncovered.size());
+  const PlanClaims back = plan_claims(nlohmann::json::parse(j.dump()));
+  const PlanClaims mine = claims_of(plan);
+  EXPECT_EQ(back.goal_nodes, mine.goal_nodes);
+  EXPECT_EQ(back.nodes.size(), mine.nodes.size());
+  EXPECT_EQ(back.depth, kDepth);
+  // A malformed file names its key.
+  nlohmann::json bad = j;
+  bad["depth"] = "two";
+  try {
+    (void)plan_claims(bad);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("depth"), std::string::npos);
+  }
 }
 
 // A node claim for state `s` on the sphere's first triangle whose label for s
 // has neither self nor free (with its true label).
 std::optional<PlanClaims::Node> honest_node(const World& w, const Confusable& confusable, int s) {
-  const std::vector<std::vector<int>> members =
-      node_candidates(w.states, confusable, w.plan.finals);
-  for (const auto& tri : w.plan.sphere) {
+  const std::vector<std::vector<int>> members = node_candidates(w.states, confusable, w.finals);
+  for (const auto& tri : w.sphere) {
     PlanClaims::Node node;
     node.id = s;
     node.candidates = members[static_cast<Index>(s)];
@@ -200,8 +234,7 @@ std::optional<PlanClaims::Node> honest_node(const World& w, const Confusable& co
     if (!ok) continue;
     node.outcomes.states.assign(out.begin(), out.end());
     for (int t : node.outcomes.states)
-      if (std::find(w.plan.finals.states.begin(), w.plan.finals.states.end(), t) ==
-          w.plan.finals.states.end())
+      if (std::find(w.finals.states.begin(), w.finals.states.end(), t) == w.finals.states.end())
         node.next.push_back(t);
     return node;
   }
@@ -218,8 +251,7 @@ TEST(Verify, EachFalseClaimIsNamed) {
   int s = -1;
   std::optional<PlanClaims::Node> node;
   for (int candidate = 0; candidate < w.ops.size(); ++candidate) {
-    if (std::binary_search(w.plan.finals.states.begin(), w.plan.finals.states.end(), candidate))
-      continue;
+    if (std::binary_search(w.finals.states.begin(), w.finals.states.end(), candidate)) continue;
     node = honest_node(w, none, candidate);
     if (node) {
       s = candidate;
@@ -231,7 +263,7 @@ TEST(Verify, EachFalseClaimIsNamed) {
   PlanClaims claims;
   claims.depth = kDepth;
   claims.max_repeats = 3;
-  claims.goal_nodes = w.plan.finals.states;
+  claims.goal_nodes = w.finals.states;
   claims.nodes = {*node};
   auto verdict = [&](const PlanClaims& c) {
     return verify_plan(w.states, w.ops, none, c).first_false;
@@ -264,7 +296,7 @@ TEST(Verify, EachFalseClaimIsNamed) {
     EXPECT_NE(missing.find("candidates"), std::string::npos) << missing;
   }
   // A triangle on which the state may stick.
-  for (const auto& tri : w.plan.sphere)
+  for (const auto& tri : w.sphere)
     if (triangle_outcomes(w.ops, s, tri).self) {
       const std::string stuck = with([&](PlanClaims::Node& n) {
         n.vertices = tri;
@@ -277,28 +309,6 @@ TEST(Verify, EachFalseClaimIsNamed) {
   PlanClaims wrong_goal = claims;
   wrong_goal.goal_nodes = {s};
   EXPECT_NE(verdict(wrong_goal).find("goal_nodes"), std::string::npos);
-}
-
-TEST(PlanFile, ClaimsSurviveTheJsonRoundTrip) {
-  const World& w = world();
-  const nlohmann::json j = plan_json(w.model, w.topo, w.plan);
-  for (const char* key : {"approach", "nodes", "goal_nodes", "circuits", "certificate"})
-    EXPECT_TRUE(j.contains(key)) << key;
-  EXPECT_EQ(j["uncovered"].size(), w.plan.uncovered.size());
-  const PlanClaims back = plan_claims(nlohmann::json::parse(j.dump()));
-  const PlanClaims mine = claims_of(w.plan);
-  EXPECT_EQ(back.goal_nodes, mine.goal_nodes);
-  EXPECT_EQ(back.nodes.size(), mine.nodes.size());
-  EXPECT_EQ(back.depth, kDepth);
-  // A malformed file names its key.
-  nlohmann::json bad = j;
-  bad["depth"] = "two";
-  try {
-    (void)plan_claims(bad);
-    ADD_FAILURE() << "accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("depth"), std::string::npos);
-  }
 }
 
 }  // namespace
