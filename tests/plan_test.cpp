@@ -17,7 +17,7 @@
 //     plan without every node is rejected for the state it misses.
 // Under the sanitizers: depth 1 and no confusable pairs (nodes of one state),
 // the same assertions. Each test builds only what it needs (ctest runs every
-// test in a process of its own): the plan is built by one test.
+// test in a process of its own): the plan and verify share one test.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -137,7 +137,109 @@ TEST(FinalStates, GoalsThatDoNotDetermineTheConfigurationAreRefused) {
   EXPECT_THROW((void)final_states(none, topology(none)), GoalRefused);
 }
 
-TEST(Plan, TheDefaultTaskHasNoPlanAndEveryReasonHolds) {
+// A node claim for state `s` on the sphere's first triangle whose label for s
+// has neither self nor free (with its true label).
+std::optional<PlanClaims::Node> honest_node(const World& w, const Confusable& confusable, int s) {
+  const std::vector<std::vector<int>> members = node_candidates(w.states, confusable, w.finals);
+  for (const auto& tri : w.sphere) {
+    PlanClaims::Node node;
+    node.id = s;
+    node.candidates = members[static_cast<Index>(s)];
+    node.vertices = tri;
+    node.direction =
+        primitive({tri[0][0] + tri[1][0] + tri[2][0], tri[0][1] + tri[1][1] + tri[2][1],
+                   tri[0][2] + tri[1][2] + tri[2][2]});
+    node.margin_sin2 = margin_sin2(node.direction, tri);
+    bool ok = true;
+    std::set<int> out;
+    for (int m : node.candidates) {
+      const Outcomes o = triangle_outcomes(w.ops, m, tri);
+      ok = ok && !o.self && !o.free;
+      out.insert(o.states.begin(), o.states.end());
+    }
+    if (!ok) continue;
+    node.outcomes.states.assign(out.begin(), out.end());
+    for (int t : node.outcomes.states)
+      if (std::find(w.finals.states.begin(), w.finals.states.end(), t) == w.finals.states.end())
+        node.next.push_back(t);
+    return node;
+  }
+  return std::nullopt;
+}
+
+// verify names each false claim (called by the test below, which has built
+// the states and operator sets already).
+void verify_names_each_false_claim() {
+  const World& w = world();
+  // With the confusable pairs no node of the default task has a usable
+  // triangle (the test above); the checks are exercised on nodes of one state
+  // (no confusable pairs, verify told the same): the first state with a
+  // triangle where it neither sticks nor loses contact.
+  const Confusable none;
+  int s = -1;
+  std::optional<PlanClaims::Node> node;
+  for (int candidate = 0; candidate < w.ops.size(); ++candidate) {
+    if (std::binary_search(w.finals.states.begin(), w.finals.states.end(), candidate)) continue;
+    node = honest_node(w, none, candidate);
+    if (node) {
+      s = candidate;
+      break;
+    }
+  }
+  ASSERT_TRUE(node) << "no state has a usable triangle";
+  std::cout << "honest node: s" << s << ", " << node->candidates.size() << " candidates\n";
+  PlanClaims claims;
+  claims.depth = kDepth;
+  claims.max_repeats = 3;
+  claims.goal_nodes = w.finals.states;
+  claims.nodes = {*node};
+  auto verdict = [&](const PlanClaims& c) {
+    return verify_plan(w.states, w.ops, none, c).first_false;
+  };
+  // The honest node passes its own checks; the plan then fails on coverage.
+  const std::string honest = verdict(claims);
+  EXPECT_TRUE(honest.find("has no node") != std::string::npos) << honest;
+  auto with = [&](auto edit) {
+    PlanClaims c = claims;
+    edit(c.nodes[0]);
+    return verdict(c);
+  };
+  EXPECT_NE(with([](PlanClaims::Node& n) {
+              n.direction = negate3(n.direction);
+            }).find("is not in its triangle"),
+            std::string::npos);
+  EXPECT_NE(with([](PlanClaims::Node& n) { n.margin_sin2 = Rational(1); }).find("margin"),
+            std::string::npos);
+  EXPECT_NE(with([](PlanClaims::Node& n) { n.outcomes.self = true; }).find("self"),
+            std::string::npos);
+  if (!node->outcomes.states.empty()) {
+    const std::string dropped =
+        with([](PlanClaims::Node& n) { n.outcomes.states.erase(n.outcomes.states.begin()); });
+    EXPECT_NE(dropped.find("do not list"), std::string::npos) << dropped;
+  }
+  // A node that leaves out a state the executor may confuse with it: with
+  // the real confusable pairs, the node of one state is short.
+  if (!w.confusable.pairs.empty()) {
+    const std::string missing = verify_plan(w.states, w.ops, w.confusable, claims).first_false;
+    EXPECT_NE(missing.find("candidates"), std::string::npos) << missing;
+  }
+  // A triangle on which the state may stick.
+  for (const auto& tri : w.sphere)
+    if (triangle_outcomes(w.ops, s, tri).self) {
+      const std::string stuck = with([&](PlanClaims::Node& n) {
+        n.vertices = tri;
+        n.direction = tri[0];
+        n.margin_sin2 = Rational(0);
+      });
+      EXPECT_NE(stuck.find("static equilibrium"), std::string::npos) << stuck;
+      break;
+    }
+  PlanClaims wrong_goal = claims;
+  wrong_goal.goal_nodes = {s};
+  EXPECT_NE(verdict(wrong_goal).find("goal_nodes"), std::string::npos);
+}
+
+TEST(Plan, TheDefaultTaskHasNoPlanEveryReasonHoldsAndVerifyNamesFalseClaims) {
   const World& w = world();
   const TaskPlan& plan = default_plan();
   EXPECT_FALSE(plan.complete());
@@ -209,106 +311,9 @@ TEST(Plan, TheDefaultTaskHasNoPlanAndEveryReasonHolds) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("depth"), std::string::npos);
   }
-}
-
-// A node claim for state `s` on the sphere's first triangle whose label for s
-// has neither self nor free (with its true label).
-std::optional<PlanClaims::Node> honest_node(const World& w, const Confusable& confusable, int s) {
-  const std::vector<std::vector<int>> members = node_candidates(w.states, confusable, w.finals);
-  for (const auto& tri : w.sphere) {
-    PlanClaims::Node node;
-    node.id = s;
-    node.candidates = members[static_cast<Index>(s)];
-    node.vertices = tri;
-    node.direction =
-        primitive({tri[0][0] + tri[1][0] + tri[2][0], tri[0][1] + tri[1][1] + tri[2][1],
-                   tri[0][2] + tri[1][2] + tri[2][2]});
-    node.margin_sin2 = margin_sin2(node.direction, tri);
-    bool ok = true;
-    std::set<int> out;
-    for (int m : node.candidates) {
-      const Outcomes o = triangle_outcomes(w.ops, m, tri);
-      ok = ok && !o.self && !o.free;
-      out.insert(o.states.begin(), o.states.end());
-    }
-    if (!ok) continue;
-    node.outcomes.states.assign(out.begin(), out.end());
-    for (int t : node.outcomes.states)
-      if (std::find(w.finals.states.begin(), w.finals.states.end(), t) == w.finals.states.end())
-        node.next.push_back(t);
-    return node;
-  }
-  return std::nullopt;
-}
-
-TEST(Verify, EachFalseClaimIsNamed) {
-  const World& w = world();
-  // With the confusable pairs no node of the default task has a usable
-  // triangle (the test above); the checks are exercised on nodes of one state
-  // (no confusable pairs, verify told the same): the first state with a
-  // triangle where it neither sticks nor loses contact.
-  const Confusable none;
-  int s = -1;
-  std::optional<PlanClaims::Node> node;
-  for (int candidate = 0; candidate < w.ops.size(); ++candidate) {
-    if (std::binary_search(w.finals.states.begin(), w.finals.states.end(), candidate)) continue;
-    node = honest_node(w, none, candidate);
-    if (node) {
-      s = candidate;
-      break;
-    }
-  }
-  ASSERT_TRUE(node) << "no state has a usable triangle";
-  std::cout << "honest node: s" << s << ", " << node->candidates.size() << " candidates\n";
-  PlanClaims claims;
-  claims.depth = kDepth;
-  claims.max_repeats = 3;
-  claims.goal_nodes = w.finals.states;
-  claims.nodes = {*node};
-  auto verdict = [&](const PlanClaims& c) {
-    return verify_plan(w.states, w.ops, none, c).first_false;
-  };
-  // The honest node passes its own checks; the plan then fails on coverage.
-  const std::string honest = verdict(claims);
-  EXPECT_TRUE(honest.find("has no node") != std::string::npos) << honest;
-  auto with = [&](auto edit) {
-    PlanClaims c = claims;
-    edit(c.nodes[0]);
-    return verdict(c);
-  };
-  EXPECT_NE(with([](PlanClaims::Node& n) {
-              n.direction = negate3(n.direction);
-            }).find("is not in its triangle"),
-            std::string::npos);
-  EXPECT_NE(with([](PlanClaims::Node& n) { n.margin_sin2 = Rational(1); }).find("margin"),
-            std::string::npos);
-  EXPECT_NE(with([](PlanClaims::Node& n) { n.outcomes.self = true; }).find("self"),
-            std::string::npos);
-  if (!node->outcomes.states.empty()) {
-    const std::string dropped =
-        with([](PlanClaims::Node& n) { n.outcomes.states.erase(n.outcomes.states.begin()); });
-    EXPECT_NE(dropped.find("do not list"), std::string::npos) << dropped;
-  }
-  // A node that leaves out a state the executor may confuse with it: with
-  // the real confusable pairs, the node of one state is short.
-  if (!w.confusable.pairs.empty()) {
-    const std::string missing = verify_plan(w.states, w.ops, w.confusable, claims).first_false;
-    EXPECT_NE(missing.find("candidates"), std::string::npos) << missing;
-  }
-  // A triangle on which the state may stick.
-  for (const auto& tri : w.sphere)
-    if (triangle_outcomes(w.ops, s, tri).self) {
-      const std::string stuck = with([&](PlanClaims::Node& n) {
-        n.vertices = tri;
-        n.direction = tri[0];
-        n.margin_sin2 = Rational(0);
-      });
-      EXPECT_NE(stuck.find("static equilibrium"), std::string::npos) << stuck;
-      break;
-    }
-  PlanClaims wrong_goal = claims;
-  wrong_goal.goal_nodes = {s};
-  EXPECT_NE(verdict(wrong_goal).find("goal_nodes"), std::string::npos);
+  // One process for the plan and verify: the states and operator sets are
+  // built once (minutes under the sanitizers).
+  verify_names_each_false_claim();
 }
 
 }  // namespace
