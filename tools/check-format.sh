@@ -8,7 +8,7 @@ mapfile -t sources < <(git ls-files '*.cpp' '*.h')
 clang-format --dry-run --Werror "${sources[@]}"
 echo "clang-format: ${#sources[@]} files clean"
 if [ -f build/release/compile_commands.json ]; then
-  mapfile -t tidy < <(git ls-files 'kernel/*.cpp' 'cspace/*.cpp' 'uncertainty/*.cpp' 'states/*.cpp' 'io/*.cpp' 'apps/*.cpp' |
+  mapfile -t tidy < <(git ls-files 'kernel/*.cpp' 'cspace/*.cpp' 'uncertainty/*.cpp' 'states/*.cpp' 'planner/*.cpp' 'io/*.cpp' 'apps/*.cpp' |
     grep -v -e algebraic.cpp -e convex_pieces.cpp -e cell_region.cpp)
   # Two at a time (the machine has two cores); each unit's messages stay together.
   printf '%s\n' "${tidy[@]}" | xargs -P 2 -n 1 clang-tidy --quiet -p build/release 2>/dev/null |

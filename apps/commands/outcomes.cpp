@@ -65,7 +65,7 @@ class Outcomes final : public Command {
     const OperatorModel& ops = engine.operators();
     const fineplan::Outcomes o = Policy::exact ? ops.outcomes(state, q.t, Phase::Two)
                                                : ops.outcomes_float(state, q.t, Phase::Two);
-    const nlohmann::json list = outcomes_json(model, topo, o);
+    nlohmann::json list = outcomes_json(model, topo, o);
     nlohmann::json out = {
         {"state",
          {{"id", state},
