@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cspace/contact_names.h"
 #include "io/json_output.h"
 
 namespace fineplan {
@@ -28,15 +29,6 @@ std::string margin_deg(const Rational& sin2) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3f", std::floor(std::max(deg, 0.0) * 1000.0) / 1000.0);
   return buf;
-}
-
-std::string names_of(const ContactModel& model, const std::vector<int>& ids) {
-  std::string s;
-  for (int id : ids) {
-    if (!s.empty()) s += ' ';
-    s += model.contacts()[at(id)].name;
-  }
-  return s;
 }
 
 std::string states_text(const std::vector<int>& ids) {
@@ -243,7 +235,7 @@ PlanClaims plan_claims(const nlohmann::json& j) {
 
 std::string plan_table(const ContactModel& model, const TaskPlan& plan) {
   std::ostringstream out;
-  out << "goal: " << names_of(model, plan.finals.goal_contacts) << "; final states "
+  out << "goal: " << contact_names(model, plan.finals.goal_contacts) << "; final states "
       << states_text(plan.finals.states) << "\n";
   out << (plan.complete() ? "a complete plan" : "no complete plan") << ": " << plan.nodes.size()
       << " nodes with a direction, " << plan.uncovered.size() << " without (depth " << plan.depth

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "cspace/contact_names.h"
 #include "cspace/topology.h"
 #include "io/svg_canvas.h"
 #include "uncertainty/cell_region.h"
@@ -45,13 +46,6 @@ double turn_degrees(const Turn& t) {
   return t.radians() * 180 / std::numbers::pi;
 }
 
-std::string contact_names(const ContactModel& model, const std::vector<int>& ids) {
-  std::string s;
-  for (std::size_t i = 0; i < ids.size(); ++i)
-    s += (i ? ", " : "") + model.contacts()[static_cast<std::size_t>(ids[i])].name;
-  return s;
-}
-
 const char* dimension_name(int dim) {
   return dim == 2 ? "C-face" : dim == 1 ? "C-edge" : "C-vertex";
 }
@@ -68,7 +62,7 @@ std::string state_title(const PrimaryState& s) {
 }
 
 std::string contacts_text(const ContactModel& model, const PrimaryState& s) {
-  return "contacts " + contact_names(model, s.contacts);
+  return "contacts " + contact_names(model, s.contacts, ", ");
 }
 
 // Sutherland-Hodgman: the part of a convex polygon where a x + b y + c >= 0

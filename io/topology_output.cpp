@@ -4,16 +4,11 @@
 #include <cstdio>
 #include <sstream>
 
+#include "cspace/contact_names.h"
 #include "io/json_output.h"
 
 namespace fineplan {
 namespace {
-
-std::string names(const ContactModel& model, const std::vector<int>& ids, const char* sep) {
-  std::string s;
-  for (std::size_t i = 0; i < ids.size(); ++i) s += (i ? sep : "") + model.contacts()[ids[i]].name;
-  return s;
-}
 
 template <class FT>
 Pt<FT> midpoint(const Pt<FT>& a, const Pt<FT>& b) {
@@ -125,7 +120,7 @@ std::string gnom_dot(const ContactModel& model, const Topology& topo) {
   for (const PrimaryState& s : topo.states.states)
     out << "  S" << s.id << " [" << style[s.dim] << ", label=\"S" << s.id << " (order " << s.order
         << ")\\n"
-        << names(model, s.contacts, "\\n") << "\"];\n";
+        << contact_names(model, s.contacts, "\\n") << "\"];\n";
   for (auto [a, b] : topo.states.graph.edges()) out << "  S" << a << " -- S" << b << ";\n";
   out << "}\n";
   return out.str();

@@ -3,17 +3,9 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "cspace/contact_names.h"
+
 namespace fineplan {
-namespace {
-
-std::string names(const ContactModel& model, const std::vector<int>& ids) {
-  std::string out;
-  for (int id : ids)
-    out += (out.empty() ? "" : " ") + model.contacts()[static_cast<std::size_t>(id)].name;
-  return out;
-}
-
-}  // namespace
 
 FinalStates final_states(const ContactModel& model, const Topology& topo) {
   const Task& task = model.task();
@@ -50,13 +42,13 @@ FinalStates final_states(const ContactModel& model, const Topology& topo) {
   }
   if (out.states.empty())
     throw GoalRefused("goal.contacts: no state of the task has the contacts " +
-                      names(model, out.goal_contacts));
+                      contact_names(model, out.goal_contacts));
   for (int id : out.states) {
     const auto& s = ps.states[static_cast<std::size_t>(id)];
     if (s.dim > 0)
       throw GoalRefused("the goal does not determine the configuration: its state s" +
-                        std::to_string(id) + " (" + names(model, s.contacts) + ") has dimension " +
-                        std::to_string(s.dim) +
+                        std::to_string(id) + " (" + contact_names(model, s.contacts) +
+                        ") has dimension " + std::to_string(s.dim) +
                         " (thesis fig. 6.4); give a goal whose contacts pin the part (a C-vertex)");
   }
   return out;

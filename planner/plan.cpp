@@ -24,14 +24,14 @@ void merge_into(Outcomes& into, const Outcomes& o) {
   into.states = std::move(u);
 }
 
-Vec3 centre(const std::array<Vec3, 3>& tri) {
+}  // namespace
+
+Vec3 triangle_centre(const std::array<Vec3, 3>& tri) {
   Vec3 c;
   for (const Vec3& v : tri)
     for (Index i = 0; i < 3; ++i) c[i] += v[i];
   return primitive(c);
 }
-
-}  // namespace
 
 bool in_triangle(const Vec3& t, const std::array<Vec3, 3>& tri) {
   for (Index i = 0; i < 3; ++i)
@@ -97,7 +97,7 @@ TaskPlan plan_task(const StateModel& states, const OperatorModel& ops, const Con
   if (progress) progress(n, n);
   std::vector<Rational> margins;
   margins.reserve(ntri);
-  for (const auto& tri : plan.sphere) margins.push_back(margin_sin2(centre(tri), tri));
+  for (const auto& tri : plan.sphere) margins.push_back(margin_sin2(triangle_centre(tri), tri));
 
   std::vector<char> final(at(n));
   for (int f : plan.finals.states) final[at(f)] = 1;
@@ -153,7 +153,7 @@ TaskPlan plan_task(const StateModel& states, const OperatorModel& ops, const Con
         NodeBlock nb;
         nb.node = s;
         nb.triangle = k;
-        nb.direction = centre(plan.sphere[at(k)]);
+        nb.direction = triangle_centre(plan.sphere[at(k)]);
         for (int m : members[at(s)]) {
           if (label[at(m)][at(k)].self) nb.sticks.push_back(m);
           if (label[at(m)][at(k)].free) nb.frees.push_back(m);
@@ -177,7 +177,7 @@ TaskPlan plan_task(const StateModel& states, const OperatorModel& ops, const Con
     node.candidates = members[at(s)];
     node.triangle = k;
     node.vertices = plan.sphere[at(k)];
-    node.direction = centre(node.vertices);
+    node.direction = triangle_centre(node.vertices);
     node.margin_sin2 = margins[at(k)];
     for (int m : node.candidates) node.labels.push_back(label[at(m)][at(k)]);
     node.outcomes = action_outcomes[at(s)][at(a)];

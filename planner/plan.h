@@ -101,6 +101,10 @@ std::vector<std::vector<int>> node_candidates(const StateModel& states,
                                               const Confusable& confusable,
                                               const FinalStates& finals);
 
+// The direction a plan gives for a triangle: the sum of its (primitive)
+// vertices, scaled to a primitive vector.
+Vec3 triangle_centre(const std::array<Vec3, 3>& tri);
+
 // sin^2 of the angular distance from t (inside the triangle) to the nearest of
 // the triangle's three great circles.
 Rational margin_sin2(const Vec3& t, const std::array<Vec3, 3>& tri);

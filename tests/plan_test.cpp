@@ -146,9 +146,7 @@ std::optional<PlanClaims::Node> honest_node(const World& w, const Confusable& co
     node.id = s;
     node.candidates = members[static_cast<Index>(s)];
     node.vertices = tri;
-    node.direction =
-        primitive({tri[0][0] + tri[1][0] + tri[2][0], tri[0][1] + tri[1][1] + tri[2][1],
-                   tri[0][2] + tri[1][2] + tri[2][2]});
+    node.direction = triangle_centre(tri);
     node.margin_sin2 = margin_sin2(node.direction, tri);
     bool ok = true;
     std::set<int> out;
