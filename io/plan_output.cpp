@@ -128,12 +128,32 @@ nlohmann::json plan_json(const ContactModel& model, const Topology& topo, const 
   if (task.start)
     start = {coordinate_json(task.start->x), coordinate_json(task.start->y),
              orientation_json(task.start->phi)};
-  out["approach"] = {{"start", start},
-                     {"direction", nullptr},
-                     {"first_states", nullptr},
-                     {"note",
-                      "the certified approach is not built yet: every non-final state is an "
-                      "initial state (a universal plan)"}};
+  if (plan.approach) {
+    const Approach& a = *plan.approach;
+    nlohmann::json swept = nlohmann::json::array();
+    for (const Point2& p : a.swept) swept.push_back({coordinate_json(p.x), coordinate_json(p.y)});
+    out["approach"] = {
+        {"start", start},
+        {"direction", vec_json(a.direction)},
+        {"travel", to_string(a.travel)},
+        {"speed_bound", to_string(a.speed_bound)},
+        {"swept", swept},
+        {"contacts", contacts_json(model, a.contacts)},
+        {"first_states", a.states},
+        {"claim",
+         "c(s) = c0 + s V for c0 in the start box (start +- robot_position, +- "
+         "robot_orientation) and V in the velocity ellipsoid (4.50): the start box is in ClI, "
+         "the end box at s = travel is in CiI, and only the listed contacts' CU meet the swept "
+         "prism (the hull of the two boxes over the orientations reached), so the first contact "
+         "set lies in them and the first state is one of first_states (planner/approach.h)"}};
+  } else {
+    out["approach"] = {
+        {"start", start},
+        {"direction", nullptr},
+        {"first_states", nullptr},
+        {"note", plan.approach_note + ": every non-final state is an initial state (a universal "
+                                      "plan)"}};
+  }
   out["goal"] = {{"state", plan.finals.goal_state < 0 ? nlohmann::json(nullptr)
                                                       : nlohmann::json(plan.finals.goal_state)},
                  {"contacts", contacts_json(model, plan.finals.goal_contacts)}};
@@ -199,6 +219,21 @@ PlanClaims plan_claims(const nlohmann::json& j) {
   c.depth = int_of(field(j, "depth", ""), "depth");
   c.max_repeats = int_of(field(j, "max_repeats", ""), "max_repeats");
   c.goal_nodes = ints_of(field(j, "goal_nodes", ""), "goal_nodes");
+  const nlohmann::json& approach = field(j, "approach", "");
+  if (!approach.is_object()) bad("approach", "not an object");
+  if (approach.contains("direction") && !approach["direction"].is_null()) {
+    PlanClaims::ApproachClaim a;
+    a.direction = vec_of(approach["direction"], "approach.direction");
+    a.travel = rational_of(field(approach, "travel", "approach."), "approach.travel");
+    const nlohmann::json& names = field(approach, "contacts", "approach.");
+    if (!names.is_array()) bad("approach.contacts", "not a list");
+    for (const nlohmann::json& name : names) {
+      if (!name.is_string()) bad("approach.contacts", "not a list of contact names");
+      a.contacts.push_back(name.get<std::string>());
+    }
+    a.first_states = ints_of(field(approach, "first_states", "approach."), "approach.first_states");
+    c.approach = std::move(a);
+  }
   const nlohmann::json& nodes = field(j, "nodes", "");
   const nlohmann::json& cert = field(j, "certificate", "");
   if (!nodes.is_array() || !cert.is_array() || nodes.size() != cert.size())
@@ -237,6 +272,16 @@ std::string plan_table(const ContactModel& model, const TaskPlan& plan) {
   std::ostringstream out;
   out << "goal: " << contact_names(model, plan.finals.goal_contacts) << "; final states "
       << states_text(plan.finals.states) << "\n";
+  if (plan.approach) {
+    const Approach& a = *plan.approach;
+    out << "approach: from the start along (" << to_string(a.direction[0]) << ", "
+        << to_string(a.direction[1]) << ", " << to_string(a.direction[2])
+        << "), first contact certified within s = " << to_string(a.travel)
+        << " (|t| mm): " << contact_names(model, a.contacts) << "; first states "
+        << states_text(a.states) << "\n";
+  } else {
+    out << "approach: none (" << plan.approach_note << "); every non-final state is initial\n";
+  }
   out << (plan.complete() ? "a complete plan" : "no complete plan") << ": " << plan.nodes.size()
       << " nodes with a direction, " << plan.uncovered.size() << " without (depth " << plan.depth
       << ", " << plan.sphere.size() << " triangles a state)\n";

@@ -139,9 +139,47 @@ TaskPlan plan_task(const StateModel& states, const OperatorModel& ops, const Con
     if (na != nb) return na < nb;
     return margins[at(action_triangle[at(s)][at(a)])] > margins[at(action_triangle[at(s)][at(b)])];
   });
+  // The initial states: the approach's first states, or every non-final one.
+  const ContactModel& cm = states.model();
+  if (cm.task().start && !options.universal) {
+    std::string why;
+    plan.approach =
+        best_approach(cm, states.topology(), states.cu(), *cm.task().start,
+                      cm.task().goal ? cm.task().goal->configuration : std::nullopt, &why);
+    plan.approach_note = why;
+  } else {
+    plan.approach_note =
+        cm.task().start ? "a universal plan was asked for" : "the task has no start";
+  }
+  if (plan.approach) {
+    for (int s : plan.approach->states)
+      if (final[at(s)] == 0) plan.initial.push_back(s);
+  } else {
+    for (int s = 0; s < n; ++s)
+      if (final[at(s)] == 0) plan.initial.push_back(s);
+  }
+  // What the plan may meet from them: every outcome of every action (DG-Nom
+  // over the nodes).
+  std::vector<char> relevant(at(n), 0);
+  {
+    std::vector<int> stack = plan.initial;
+    for (int s : stack) relevant[at(s)] = 1;
+    while (!stack.empty()) {
+      const int s = stack.back();
+      stack.pop_back();
+      for (const ChoiceModel::Action& a : model.actions[at(s)])
+        for (int t : a.next)
+          if (final[at(t)] == 0 && relevant[at(t)] == 0) {
+            relevant[at(t)] = 1;
+            stack.push_back(t);
+          }
+    }
+  }
+  plan.covers_initial =
+      std::all_of(plan.initial.begin(), plan.initial.end(), [&](int s) { return sc.covers(s); });
   std::vector<int> covered;
   for (int s = 0; s < n; ++s) {
-    if (final[at(s)] != 0) continue;
+    if (final[at(s)] != 0 || relevant[at(s)] == 0) continue;
     if (!sc.covers(s)) {
       plan.uncovered.push_back(s);
       // The triangle with the fewest blocking facts.

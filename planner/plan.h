@@ -25,15 +25,21 @@
 // a lower bound on its distance to the boundary of its outcome region (held
 // exactly as sin^2 of the angle).
 //
-// Initial states: every primary state that is not final (a universal plan);
-// the certified approach from the task's start (P3) is not built yet.
+// Initial states (P3, planner/approach.h): the first states of the certified
+// straight approach from the task's start, when the task has a start and an
+// approach is found; otherwise every primary state that is not final (a
+// universal plan). The plan must give a direction to every initial node; its
+// nodes are the covered nodes reachable from them, and the uncovered ones
+// reported are those reachable from them through any direction (DG-Nom).
 #pragma once
 
 #include <array>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
+#include "planner/approach.h"
 #include "planner/final_states.h"
 #include "planner/strong_cyclic.h"
 #include "states/confusable.h"
@@ -42,8 +48,9 @@
 namespace fineplan {
 
 struct PlanOptions {
-  int depth = 3;        // each octant of the sphere cut into 4^depth triangles
-  int max_repeats = 3;  // the supervisor's bound on each soft circuit
+  int depth = 3;           // each octant of the sphere cut into 4^depth triangles
+  int max_repeats = 3;     // the supervisor's bound on each soft circuit
+  bool universal = false;  // every non-final state initial, even with an approach
 };
 
 struct PlanNode {
@@ -80,14 +87,18 @@ struct TaskPlan {
   FinalStates finals;
   int depth = 0, max_repeats = 0;
   std::vector<std::array<Vec3, 3>> sphere;  // the triangles (shared by every state)
-  std::vector<PlanNode> nodes;              // the covered nodes, by id
-  std::vector<int> uncovered;               // non-final states without a direction
+  std::optional<Approach> approach;         // the certified approach, if any
+  std::string approach_note;                // why there is none (a universal plan then)
+  std::vector<int> initial;                 // the states the plan must cover
+  std::vector<PlanNode> nodes;              // the covered nodes reachable from them, by id
+  std::vector<int> uncovered;               // reachable non-final states without a direction
   std::vector<NodeBlock> blocks;            // one per uncovered state
   std::vector<PlanCircuit> circuits;        // soft circuits of the plan
   // DG-Nom: per state, its possible outcomes over the whole sphere (the
   // union of its triangle labels).
   std::vector<Outcomes> dgnom;
-  bool complete() const { return uncovered.empty(); }
+  bool covers_initial = false;
+  bool complete() const { return covers_initial; }
 };
 
 // Progress: called with (done, total) while the states' spheres are labelled.

@@ -42,6 +42,9 @@ PlanClaims claims_of(const TaskPlan& plan) {
     c.nodes.push_back(
         {n.id, n.candidates, n.vertices, n.direction, n.margin_sin2, n.outcomes, n.next});
   for (const PlanCircuit& k : plan.circuits) c.circuits.push_back(k.nodes);
+  if (plan.approach)
+    c.approach = PlanClaims::ApproachClaim{plan.approach->direction, plan.approach->travel,
+                                           plan.approach->contact_names, plan.approach->states};
   return c;
 }
 
@@ -133,11 +136,39 @@ Verdict verify_plan(const StateModel& states, const OperatorModel& ops,
     for (int t : node.next)
       if (node_of.count(t) == 0)
         return fail("node " + sid(node.id) + ": its outcome " + sid(t) + " has no node");
-  // The plan is universal: every non-final state has a node.
-  for (int s = 0; s < n; ++s) {
+  // 3. The initial states: the approach's first states, or every non-final
+  // state (a universal plan).
+  std::vector<int> initial;
+  if (plan.approach) {
+    const ContactModel& model = states.model();
     ++v.checked;
-    if (final[at(s)] == 0 && node_of.count(s) == 0)
-      return fail("state " + sid(s) + " has no node: the plan does not cover it");
+    if (!model.task().start) return fail("approach: the task has no start");
+    std::vector<int> contacts;
+    for (const std::string& name : plan.approach->contacts) {
+      const auto& all = model.contacts();
+      const auto it = std::find_if(all.begin(), all.end(),
+                                   [&](const BasicContact& c) { return c.name == name; });
+      if (it == all.end()) return fail("approach: no contact " + name + " in the task");
+      contacts.push_back(static_cast<int>(it - all.begin()));
+    }
+    const std::string wrong = check_approach(
+        model, states.topology(), states.cu(), *model.task().start, plan.approach->direction,
+        plan.approach->travel, contacts, plan.approach->first_states);
+    if (!wrong.empty()) return fail("approach: " + wrong);
+    for (int s : plan.approach->first_states) {
+      if (s < 0 || s >= n)
+        return fail("approach: first state " + std::to_string(s) + ": no such state");
+      if (final[at(s)] == 0) initial.push_back(s);
+    }
+  } else {
+    for (int s = 0; s < n; ++s)
+      if (final[at(s)] == 0) initial.push_back(s);
+  }
+  for (int s : initial) {
+    ++v.checked;
+    if (node_of.count(s) == 0)
+      return fail("state " + sid(s) + " has no node: the plan does not cover it" +
+                  (plan.approach ? " (a first state of the approach)" : ""));
   }
   // 4. The graph: a choice model with the plan's one action per node.
   ChoiceModel model;

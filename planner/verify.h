@@ -12,11 +12,17 @@
 //      (OperatorModel::outcomes, a different test) are among that label;
 //      its successors are the claimed non-final outcome states, each with a
 //      node;
-//   3. every non-final primary state has a node (the plan is universal);
+//   3. the approach (planner/approach.h, check_approach): from the task's
+//      start, along its direction, the start box is in ClI, the end box after
+//      its travel in CiI, and every contact whose CU meets the swept prism is
+//      claimed, with every state made of claimed contacts; then every non-
+//      final first state has a node. Without an approach every non-final
+//      primary state must have a node (a universal plan);
 //   4. the plan's graph: from every node some path reaches the goal (no hard
 //      circuit), and its cycles are the claimed soft circuits.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +33,15 @@ namespace fineplan {
 struct PlanClaims {
   int depth = 0, max_repeats = 0;
   std::vector<int> goal_nodes;
+  // The approach's claims (planner/approach.h), when the plan has one: the
+  // plan's initial states are then its first states.
+  struct ApproachClaim {
+    Vec3 direction;
+    Rational travel;
+    std::vector<std::string> contacts;  // basic-contact names
+    std::vector<int> first_states;
+  };
+  std::optional<ApproachClaim> approach;
   struct Node {
     int id = -1;
     std::vector<int> candidates;

@@ -235,6 +235,19 @@ void verify_names_each_false_claim() {
   PlanClaims wrong_goal = claims;
   wrong_goal.goal_nodes = {s};
   EXPECT_NE(verdict(wrong_goal).find("goal_nodes"), std::string::npos);
+  // The approach's claims (planner/approach.h; tests/approach_test.cpp checks
+  // them in deviated worlds): a shorter travel or a first state left out is
+  // named.
+  const PlanClaims planned = claims_of(default_plan());
+  EXPECT_TRUE(planned.approach) << "the default task has a start: the plan has an approach";
+  if (planned.approach) {
+    PlanClaims short_travel = planned;
+    short_travel.approach->travel /= 4;
+    EXPECT_NE(verdict(short_travel).find("approach"), std::string::npos);
+    PlanClaims no_first = planned;
+    no_first.approach->first_states.clear();
+    EXPECT_NE(verdict(no_first).find("approach"), std::string::npos);
+  }
 }
 
 TEST(Plan, TheDefaultTaskHasNoPlanEveryReasonHoldsAndVerifyNamesFalseClaims) {
