@@ -38,3 +38,9 @@ target_link_libraries(fineplan_states_bench PRIVATE fineplan::io benchmark::benc
 target_compile_options(fineplan_states_bench PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(fineplan_states_bench PRIVATE
   FINEPLAN_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+
+# The planner of chapter 6 (issue 13; bench/RESULTS.md "Planner"):
+#   <dir>/bench/fineplan_plan_bench [benchmark flags]
+add_executable(fineplan_plan_bench plan_bench.cpp)
+target_link_libraries(fineplan_plan_bench PRIVATE fineplan::io benchmark::benchmark)
+target_compile_options(fineplan_plan_bench PRIVATE -Wall -Wextra -Wpedantic)

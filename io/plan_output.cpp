@@ -322,6 +322,14 @@ std::string plan_dot(const TaskPlan& plan) {
   out << "digraph plan {\n  rankdir=LR;\n  node [shape=box, fontname=\"Helvetica\"];\n";
   for (int f : plan.finals.states)
     out << "  s" << f << " [shape=doubleoctagon, label=\"s" << f << "\\ngoal\"];\n";
+  // The approach from the start (fig. 6.3) to its first states.
+  if (plan.approach) {
+    out << "  start [shape=circle, label=\"start\"];\n";
+    for (int s : plan.approach->states)
+      out << "  start -> s" << s
+          << " [style=bold, label=\"approach t = " << direction_text(plan.approach->direction)
+          << "\"];\n";
+  }
   for (const PlanNode& n : plan.nodes) {
     out << "  s" << n.id << " [label=\"s" << n.id << " {" << states_text(n.candidates)
         << "}\\nt = " << direction_text(n.direction) << "\"];\n";
@@ -359,7 +367,10 @@ std::string plan_dot(const TaskPlan& plan) {
     }
   }
   for (int s : plan.uncovered)
-    if (shown[at(s)] == 0 && target[at(s)] != 0)
+    if (shown[at(s)] == 0 &&
+        (target[at(s)] != 0 ||
+         (plan.approach && std::find(plan.approach->states.begin(), plan.approach->states.end(),
+                                     s) != plan.approach->states.end())))
       out << "  s" << s << " [shape=ellipse, style=dashed, label=\"s" << s << "\"];\n";
   out << "  label=\"no complete plan: " << plan.uncovered.size()
       << " nodes without a direction; boxed: the " << drawn
