@@ -41,6 +41,26 @@ std::string states_text(const std::vector<int>& ids) {
   return s.empty() ? "-" : s;
 }
 
+// "n3 {s0 s11 s12}": a node and its states.
+std::string node_text(int id, const std::vector<int>& states) {
+  std::string s = "n";
+  s += std::to_string(id);
+  s += " {";
+  s += states_text(states);
+  s += '}';
+  return s;
+}
+
+std::string nodes_text(const std::vector<int>& ids) {
+  std::string s;
+  for (int id : ids) {
+    if (!s.empty()) s += ' ';
+    s += 'n';
+    s += std::to_string(id);
+  }
+  return s.empty() ? "-" : s;
+}
+
 std::string outcome_text(const Outcomes& o) {
   std::string s;
   if (o.self) s += "self ";
@@ -162,7 +182,6 @@ nlohmann::json plan_json(const ContactModel& model, const Topology& topo, const 
   for (const PlanNode& n : plan.nodes) {
     nodes.push_back(
         {{"id", n.id},
-         {"contacts", contacts_json(model, topo.states.states[at(n.id)].contacts)},
          {"candidates", n.candidates},
          {"direction", vec_json(n.direction)},
          {"outcomes", outcomes_json(model, topo, n.outcomes)},
@@ -194,6 +213,7 @@ nlohmann::json plan_json(const ContactModel& model, const Topology& topo, const 
   for (const NodeBlock& b : plan.blocks)
     uncovered.push_back(
         {{"node", b.node},
+         {"candidates", plan.node_states[at(b.node)]},
          {"direction", b.triangle < 0 ? nlohmann::json(nullptr) : vec_json(b.direction)},
          {"sticks", b.sticks},
          {"frees", b.frees},
@@ -289,14 +309,14 @@ std::string plan_table(const ContactModel& model, const TaskPlan& plan) {
     out << "  node  dist  margin  direction (t_x, t_y, t_q)            outcomes ; candidates\n";
     for (const PlanNode& n : plan.nodes) {
       char head[32];
-      std::snprintf(head, sizeof head, "  s%-4d %4d  %6s  ", n.id, n.distance,
+      std::snprintf(head, sizeof head, "  n%-4d %4d  %6s  ", n.id, n.distance,
                     margin_deg(n.margin_sin2).c_str());
       out << head << direction_text(n.direction) << "  " << outcome_text(n.outcomes) << " ; "
           << states_text(n.candidates) << "\n";
     }
   }
   for (const PlanCircuit& c : plan.circuits)
-    out << "  soft circuit " << states_text(c.nodes) << " (at most " << plan.max_repeats
+    out << "  soft circuit " << nodes_text(c.nodes) << " (at most " << plan.max_repeats
         << " repetitions)\n";
   std::size_t shown = 0;
   for (const NodeBlock& b : plan.blocks) {
@@ -304,13 +324,13 @@ std::string plan_table(const ContactModel& model, const TaskPlan& plan) {
       out << "  ... and " << plan.blocks.size() - 12 << " more (the JSON's \"uncovered\")\n";
       break;
     }
-    out << "  s" << b.node << ": no direction";
+    out << "  " << node_text(b.node, plan.node_states[at(b.node)]) << ": no direction";
     if (b.triangle >= 0) {
       out << "; the least blocked " << direction_text(b.direction) << ":";
       if (!b.sticks.empty()) out << " may stick in " << states_text(b.sticks) << ";";
       if (!b.frees.empty()) out << " may lose contact from " << states_text(b.frees) << ";";
       if (!b.outside.empty())
-        out << " may reach " << states_text(b.outside) << " (no plan from them);";
+        out << " may reach " << states_text(b.outside) << " (not every node of theirs has a plan);";
     }
     out << "\n";
   }
@@ -320,61 +340,69 @@ std::string plan_table(const ContactModel& model, const TaskPlan& plan) {
 std::string plan_dot(const TaskPlan& plan) {
   std::ostringstream out;
   out << "digraph plan {\n  rankdir=LR;\n  node [shape=box, fontname=\"Helvetica\"];\n";
-  for (int f : plan.finals.states)
-    out << "  s" << f << " [shape=doubleoctagon, label=\"s" << f << "\\ngoal\"];\n";
-  // The approach from the start (fig. 6.3) to its first states.
+  out << "  goal [shape=doubleoctagon, label=\"goal\\n"
+      << states_text(plan.finals.states) << "\"];\n";
+  std::vector<char> final(plan.dgnom.size());
+  for (int f : plan.finals.states) final[at(f)] = 1;
+  auto reaches_goal = [&](const Outcomes& o) {
+    return std::any_of(o.states.begin(), o.states.end(), [&](int t) { return final[at(t)] != 0; });
+  };
+  // The approach from the start (fig. 6.3) to the nodes of its first states.
+  std::vector<char> first(plan.node_states.size());
   if (plan.approach) {
     out << "  start [shape=circle, label=\"start\"];\n";
-    for (int s : plan.approach->states)
-      out << "  start -> s" << s
-          << " [style=bold, label=\"approach t = " << direction_text(plan.approach->direction)
-          << "\"];\n";
+    for (std::size_t c = 0; c < plan.node_states.size(); ++c)
+      for (int s : plan.approach->states)
+        if (std::binary_search(plan.node_states[c].begin(), plan.node_states[c].end(), s)) {
+          first[c] = 1;
+          out << "  start -> n" << c
+              << " [style=bold, label=\"approach t = " << direction_text(plan.approach->direction)
+              << "\"];\n";
+          break;
+        }
   }
   for (const PlanNode& n : plan.nodes) {
-    out << "  s" << n.id << " [label=\"s" << n.id << " {" << states_text(n.candidates)
-        << "}\\nt = " << direction_text(n.direction) << "\"];\n";
-    for (int t : n.outcomes.states) out << "  s" << n.id << " -> s" << t << ";\n";
+    out << "  n" << n.id << " [label=\"" << node_text(n.id, n.candidates)
+        << "\\nt = " << direction_text(n.direction) << "\"];\n";
+    for (int d : n.next) out << "  n" << n.id << " -> n" << d << ";\n";
+    if (reaches_goal(n.outcomes)) out << "  n" << n.id << " -> goal;\n";
   }
   if (plan.complete()) {
     out << "}\n";
     return out.str();
   }
-  // Without a complete plan, the blocked nodes that may reach a final state
-  // (the last step to the goal) with what blocks their least blocked
-  // direction: the states it may reach that have no plan (dashed), and the
-  // states that may stick or lose contact (in the label).
-  std::vector<char> final(plan.dgnom.size());
-  for (int f : plan.finals.states) final[at(f)] = 1;
-  std::vector<char> shown(plan.dgnom.size()), target(plan.dgnom.size());
+  // Without a complete plan: the blocked nodes that may reach a final state
+  // (the last step to the goal) and those of the first states, with what
+  // blocks their least blocked direction: the states it may reach that have
+  // a node without a plan (dashed), and the states that may stick or lose
+  // contact (in the label).
+  std::vector<char> target(plan.dgnom.size());
   std::size_t drawn = 0;
   for (const NodeBlock& b : plan.blocks) {
-    const Outcomes& arcs = plan.dgnom[at(b.node)];
-    if (std::none_of(arcs.states.begin(), arcs.states.end(),
-                     [&](int t) { return final[at(t)] != 0; }))
-      continue;
+    const std::vector<int>& members = plan.node_states[at(b.node)];
+    const bool near_goal = std::any_of(members.begin(), members.end(),
+                                       [&](int s) { return reaches_goal(plan.dgnom[at(s)]); });
+    if (!near_goal && first[at(b.node)] == 0) continue;
     ++drawn;
-    shown[at(b.node)] = 1;
-    out << "  s" << b.node << " [style=dashed, color=red, label=\"s" << b.node << ": no direction";
+    out << "  n" << b.node << " [style=dashed, color=red, label=\"" << node_text(b.node, members)
+        << ": no direction";
     if (b.triangle >= 0) out << "\\nbest t = " << direction_text(b.direction);
     if (!b.sticks.empty()) out << "\\nmay stick: " << states_text(b.sticks);
     if (!b.frees.empty()) out << "\\nmay lose contact: " << states_text(b.frees);
     out << "\"];\n";
-    for (int t : arcs.states)
-      if (final[at(t)] != 0) out << "  s" << b.node << " -> s" << t << " [color=gray];\n";
+    if (near_goal) out << "  n" << b.node << " -> goal [color=gray];\n";
     for (int t : b.outside) {
-      out << "  s" << b.node << " -> s" << t << " [style=dashed, color=red];\n";
+      out << "  n" << b.node << " -> s" << t << " [style=dashed, color=red];\n";
       target[at(t)] = 1;
     }
   }
-  for (int s : plan.uncovered)
-    if (shown[at(s)] == 0 &&
-        (target[at(s)] != 0 ||
-         (plan.approach && std::find(plan.approach->states.begin(), plan.approach->states.end(),
-                                     s) != plan.approach->states.end())))
-      out << "  s" << s << " [shape=ellipse, style=dashed, label=\"s" << s << "\"];\n";
+  for (std::size_t t = 0; t < target.size(); ++t)
+    if (target[t] != 0)
+      out << "  s" << t << " [shape=ellipse, style=dashed, label=\"s" << t << "\"];\n";
   out << "  label=\"no complete plan: " << plan.uncovered.size()
       << " nodes without a direction; boxed: the " << drawn
-      << " that may reach the goal, with what blocks them (red: states without a plan)\";\n";
+      << " that may reach the goal or hold a first state, with what blocks them (red: states "
+         "with a node without a plan)\";\n";
   out << "  labelloc=t;\n}\n";
   return out.str();
 }

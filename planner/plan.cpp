@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <functional>
 #include <iterator>
 #include <map>
 #include <optional>
@@ -51,26 +52,64 @@ Rational margin_sin2(const Vec3& t, const std::array<Vec3, 3>& tri) {
   return *best;
 }
 
-std::vector<std::vector<int>> node_candidates(const StateModel& states,
-                                              const Confusable& confusable,
-                                              const FinalStates& finals) {
+std::vector<std::vector<int>> observation_nodes(const StateModel& states,
+                                                const Confusable& confusable,
+                                                const FinalStates& finals) {
   const int n = static_cast<int>(states.states().size());
   std::vector<char> final(at(n));
   for (int f : finals.states) final[at(f)] = 1;
-  std::vector<std::vector<int>> out(at(n));
-  for (int s = 0; s < n; ++s)
-    if (final[at(s)] == 0) out[at(s)].push_back(s);
+  std::vector<std::vector<char>> adj(at(n), std::vector<char>(at(n), 0));
   for (const ConfusablePair& p : confusable.pairs) {
-    if (!p.config || p.i >= n || p.j >= n) continue;
-    if (final[at(p.i)] == 0 && final[at(p.j)] == 0) {
-      out[at(p.i)].push_back(p.j);
-      out[at(p.j)].push_back(p.i);
+    if (!p.config || p.i >= n || p.j >= n || p.i == p.j) continue;
+    if (final[at(p.i)] == 0 && final[at(p.j)] == 0)
+      adj[at(p.i)][at(p.j)] = adj[at(p.j)][at(p.i)] = 1;
+  }
+  // Bron-Kerbosch with a pivot of most neighbours in P (Tomita et al. 2006).
+  std::vector<std::vector<int>> out;
+  std::vector<int> r;
+  std::function<void(std::vector<int>, std::vector<int>)> extend = [&](std::vector<int> p,
+                                                                       std::vector<int> x) {
+    if (p.empty() && x.empty()) {
+      std::vector<int> c = r;
+      std::sort(c.begin(), c.end());
+      out.push_back(std::move(c));
+      return;
     }
-  }
-  for (std::vector<int>& c : out) {
-    std::sort(c.begin(), c.end());
-    c.erase(std::unique(c.begin(), c.end()), c.end());
-  }
+    int pivot = -1;
+    long most = -1;
+    for (const std::vector<int>* set : {&p, &x})
+      for (int u : *set) {
+        const long k =
+            std::count_if(p.begin(), p.end(), [&](int v) { return adj[at(u)][at(v)] != 0; });
+        if (k > most) {
+          most = k;
+          pivot = u;
+        }
+      }
+    const std::vector<int> todo = [&] {
+      std::vector<int> t;
+      for (int v : p)
+        if (pivot < 0 || adj[at(pivot)][at(v)] == 0) t.push_back(v);
+      return t;
+    }();
+    for (int v : todo) {
+      std::vector<int> p2, x2;
+      for (int u : p)
+        if (adj[at(v)][at(u)] != 0) p2.push_back(u);
+      for (int u : x)
+        if (adj[at(v)][at(u)] != 0) x2.push_back(u);
+      r.push_back(v);
+      extend(std::move(p2), std::move(x2));
+      r.pop_back();
+      p.erase(std::find(p.begin(), p.end(), v));
+      x.push_back(v);
+    }
+  };
+  std::vector<int> all;
+  for (int s = 0; s < n; ++s)
+    if (final[at(s)] == 0) all.push_back(s);
+  extend(all, {});
+  std::sort(out.begin(), out.end());
   return out;
 }
 
@@ -101,43 +140,63 @@ TaskPlan plan_task(const StateModel& states, const OperatorModel& ops, const Con
 
   std::vector<char> final(at(n));
   for (int f : plan.finals.states) final[at(f)] = 1;
-  const std::vector<std::vector<int>> members = node_candidates(states, confusable, plan.finals);
-  // The choice model: node s for every state (final ones are the goal); the
-  // actions of a node, one per distinct union label, each with its best
+  plan.node_states = observation_nodes(states, confusable, plan.finals);
+  const int m = static_cast<int>(plan.node_states.size());
+  std::vector<std::vector<int>> containing(at(n));
+  for (int c = 0; c < m; ++c)
+    for (int s : plan.node_states[at(c)]) containing[at(s)].push_back(c);
+  // The choice model: node c for every maximal clique, node m the goal; an
+  // outcome state t leads to every node that holds t (the executor's
+  // candidate set holds t and lies in one of them), a final one to the goal.
+  // The actions of a node: one per distinct union label, each with its best
   // triangle.
   ChoiceModel model;
-  model.goal.assign(at(n), 0);
-  model.actions.resize(at(n));
-  for (int f : plan.finals.states) model.goal[at(f)] = 1;
-  std::vector<std::vector<int>> action_triangle(at(n));
-  std::vector<std::vector<Outcomes>> action_outcomes(at(n));
-  for (int s = 0; s < n; ++s) {
-    if (final[at(s)] != 0) continue;
+  model.goal.assign(at(m + 1), 0);
+  model.goal[at(m)] = 1;
+  model.actions.resize(at(m + 1));
+  std::vector<std::vector<int>> action_triangle(at(m));
+  std::vector<std::vector<Outcomes>> action_outcomes(at(m));
+  auto successors = [&](const std::vector<int>& outcome_states) {
+    std::vector<int> next;
+    bool goal = false;
+    for (int t : outcome_states) {
+      if (final[at(t)] != 0) {
+        goal = true;
+        continue;
+      }
+      next.insert(next.end(), containing[at(t)].begin(), containing[at(t)].end());
+    }
+    std::sort(next.begin(), next.end());
+    next.erase(std::unique(next.begin(), next.end()), next.end());
+    if (goal) next.push_back(m);
+    return next;
+  };
+  for (int c = 0; c < m; ++c) {
     std::map<std::pair<std::pair<bool, bool>, std::vector<int>>, int> seen;
     for (Index k = 0; k < ntri; ++k) {
       Outcomes u;
-      for (int m : members[at(s)]) merge_into(u, label[at(m)][k]);
+      for (int s : plan.node_states[at(c)]) merge_into(u, label[at(s)][k]);
       const auto key = std::make_pair(std::make_pair(u.self, u.free), u.states);
       const auto it = seen.find(key);
       if (it != seen.end()) {
-        int& best = action_triangle[at(s)][at(it->second)];
+        int& best = action_triangle[at(c)][at(it->second)];
         if (margins[k] > margins[at(best)]) best = static_cast<int>(k);
         continue;
       }
-      seen.emplace(key, static_cast<int>(model.actions[at(s)].size()));
+      seen.emplace(key, static_cast<int>(model.actions[at(c)].size()));
       ChoiceModel::Action a;
       a.dead = u.self || u.free;
-      a.next = u.states;
-      model.actions[at(s)].push_back(std::move(a));
-      action_triangle[at(s)].push_back(static_cast<int>(k));
-      action_outcomes[at(s)].push_back(std::move(u));
+      a.next = successors(u.states);
+      model.actions[at(c)].push_back(std::move(a));
+      action_triangle[at(c)].push_back(static_cast<int>(k));
+      action_outcomes[at(c)].push_back(std::move(u));
     }
   }
-  const StrongCyclicPlan sc = strong_cyclic(model, [&](int s, int a, int b) {
-    const Index na = model.actions[at(s)][at(a)].next.size();
-    const Index nb = model.actions[at(s)][at(b)].next.size();
+  const StrongCyclicPlan sc = strong_cyclic(model, [&](int c, int a, int b) {
+    const Index na = model.actions[at(c)][at(a)].next.size();
+    const Index nb = model.actions[at(c)][at(b)].next.size();
     if (na != nb) return na < nb;
-    return margins[at(action_triangle[at(s)][at(a)])] > margins[at(action_triangle[at(s)][at(b)])];
+    return margins[at(action_triangle[at(c)][at(a)])] > margins[at(action_triangle[at(c)][at(b)])];
   });
   // The initial states: the approach's first states, or every non-final one.
   const ContactModel& cm = states.model();
@@ -158,70 +217,76 @@ TaskPlan plan_task(const StateModel& states, const OperatorModel& ops, const Con
     for (int s = 0; s < n; ++s)
       if (final[at(s)] == 0) plan.initial.push_back(s);
   }
-  // What the plan may meet from them: every outcome of every action (DG-Nom
-  // over the nodes).
-  std::vector<char> relevant(at(n), 0);
+  // The nodes the plan must cover first, and what it may meet from them:
+  // every successor of every action.
+  std::vector<int> first = successors(plan.initial);
+  if (!first.empty() && first.back() == m) first.pop_back();
+  std::vector<char> relevant(at(m), 0);
   {
-    std::vector<int> stack = plan.initial;
-    for (int s : stack) relevant[at(s)] = 1;
+    std::vector<int> stack = first;
+    for (int c : stack) relevant[at(c)] = 1;
     while (!stack.empty()) {
-      const int s = stack.back();
+      const int c = stack.back();
       stack.pop_back();
-      for (const ChoiceModel::Action& a : model.actions[at(s)])
-        for (int t : a.next)
-          if (final[at(t)] == 0 && relevant[at(t)] == 0) {
-            relevant[at(t)] = 1;
-            stack.push_back(t);
+      for (const ChoiceModel::Action& a : model.actions[at(c)])
+        for (int d : a.next)
+          if (d < m && relevant[at(d)] == 0) {
+            relevant[at(d)] = 1;
+            stack.push_back(d);
           }
     }
   }
   plan.covers_initial =
-      std::all_of(plan.initial.begin(), plan.initial.end(), [&](int s) { return sc.covers(s); });
+      std::all_of(first.begin(), first.end(), [&](int c) { return sc.covers(c); });
   std::vector<int> covered;
-  for (int s = 0; s < n; ++s) {
-    if (final[at(s)] != 0 || relevant[at(s)] == 0) continue;
-    if (!sc.covers(s)) {
-      plan.uncovered.push_back(s);
+  for (int c = 0; c < m; ++c) {
+    if (relevant[at(c)] == 0) continue;
+    const std::vector<int>& members = plan.node_states[at(c)];
+    if (!sc.covers(c)) {
+      plan.uncovered.push_back(c);
       // The triangle with the fewest blocking facts.
       NodeBlock best;
       Index best_count = 0;
-      const std::vector<Blocker> why = blockers(model, sc, s);
-      for (const Blocker& b : why) {
-        const int k = action_triangle[at(s)][at(b.action)];
+      for (const Blocker& b : blockers(model, sc, c)) {
+        const int k = action_triangle[at(c)][at(b.action)];
         NodeBlock nb;
-        nb.node = s;
+        nb.node = c;
         nb.triangle = k;
         nb.direction = triangle_centre(plan.sphere[at(k)]);
-        for (int m : members[at(s)]) {
-          if (label[at(m)][at(k)].self) nb.sticks.push_back(m);
-          if (label[at(m)][at(k)].free) nb.frees.push_back(m);
+        for (int s : members) {
+          if (label[at(s)][at(k)].self) nb.sticks.push_back(s);
+          if (label[at(s)][at(k)].free) nb.frees.push_back(s);
         }
-        nb.outside = b.outside;
+        // The outcome states some of whose nodes have no plan.
+        for (int t : action_outcomes[at(c)][at(b.action)].states)
+          if (final[at(t)] == 0 && std::any_of(containing[at(t)].begin(), containing[at(t)].end(),
+                                               [&](int d) { return !sc.covers(d); }))
+            nb.outside.push_back(t);
         const Index count = nb.sticks.size() + nb.frees.size() + nb.outside.size();
         if (best.node < 0 || count < best_count) {
           best = std::move(nb);
           best_count = count;
         }
       }
-      if (best.node < 0) best.node = s;
+      if (best.node < 0) best.node = c;
       plan.blocks.push_back(std::move(best));
       continue;
     }
-    covered.push_back(s);
-    const int a = sc.action[at(s)];
-    const int k = action_triangle[at(s)][at(a)];
+    covered.push_back(c);
+    const int a = sc.action[at(c)];
+    const int k = action_triangle[at(c)][at(a)];
     PlanNode node;
-    node.id = s;
-    node.candidates = members[at(s)];
+    node.id = c;
+    node.candidates = members;
     node.triangle = k;
     node.vertices = plan.sphere[at(k)];
     node.direction = triangle_centre(node.vertices);
     node.margin_sin2 = margins[at(k)];
-    for (int m : node.candidates) node.labels.push_back(label[at(m)][at(k)]);
-    node.outcomes = action_outcomes[at(s)][at(a)];
-    for (int t : node.outcomes.states)
-      if (final[at(t)] == 0) node.next.push_back(t);
-    node.distance = sc.distance[at(s)];
+    for (int s : node.candidates) node.labels.push_back(label[at(s)][at(k)]);
+    node.outcomes = action_outcomes[at(c)][at(a)];
+    for (int d : model.actions[at(c)][at(a)].next)
+      if (d < m) node.next.push_back(d);
+    node.distance = sc.distance[at(c)];
     plan.nodes.push_back(std::move(node));
   }
   for (const Circuit& c : circuits(model, sc.action, covered))

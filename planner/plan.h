@@ -7,16 +7,19 @@
 // states; certified on the whole triangle). An arc E -> E' exists when some
 // triangle of E may lead to E'; it is nominal when G-Nom joins the states.
 //
-// Nodes (P6, P7): what the executor can tell apart. The node of a primary
-// state E that is not final holds E and every primary state that is
-// configuration-confusable with it (states/confusable.h; a superset of what
-// `estimate` can return with E true, whatever the force), final states left
-// out: the executor stops as soon as a final state is a candidate
+// Nodes (P6, P7): what the executor can tell apart. A node is a maximal
+// clique of the configuration-confusability graph (states/confusable.h) over
+// the non-final states: every candidate set `estimate` can return, final
+// states left out, lies in one (its states share the observed
+// configuration), so the executor always has a node holding its candidates,
+// and the true state. It stops as soon as a final state is a candidate
 // (planner/final_states.h). A direction serves the node when it serves every
 // state of it: on the node's triangle no state may stick (self: static
 // equilibrium away from the goal, a hard circuit of one state) or lose
-// contact (free), and every state it may reach must be final or have a node
-// in the plan. The node's outcomes are the union of its states' labels.
+// contact (free). An outcome state t leads to every node that holds t (which
+// one the executor takes depends on what it observes), a final one to the
+// goal; all of them must be in the plan. The node's outcomes are the union
+// of its states' labels.
 //
 // Search: planner/strong_cyclic.h over those nodes; each node's direction is
 // the centre (the sum of the primitive vertices) of a triangle that leads one
@@ -54,7 +57,7 @@ struct PlanOptions {
 };
 
 struct PlanNode {
-  int id = -1;                  // the state the node is named after
+  int id = -1;                  // index into TaskPlan::node_states
   std::vector<int> candidates;  // its states (ascending), final states left out
   int triangle = -1;            // index into the sphere's triangles
   std::array<Vec3, 3> vertices;
@@ -64,18 +67,18 @@ struct PlanNode {
   // union (self and free false in a plan).
   std::vector<Outcomes> labels;
   Outcomes outcomes;
-  std::vector<int> next;  // the nodes (non-final outcome states) it may lead to
+  std::vector<int> next;  // the nodes it may lead to: every node holding a non-final outcome
   int distance = -1;      // steps to the goal on the shortest path
 };
 
 // Why a node has no direction: its best triangle and what blocks it.
 struct NodeBlock {
-  int node = -1;
+  int node = -1;  // index into TaskPlan::node_states
   int triangle = -1;
   Vec3 direction;
   std::vector<int> sticks;   // candidates that may stay (self)
   std::vector<int> frees;    // candidates that may lose contact
-  std::vector<int> outside;  // outcome states without a node in the plan
+  std::vector<int> outside;  // outcome states some of whose nodes have no direction
 };
 
 struct PlanCircuit {
@@ -86,14 +89,15 @@ struct PlanCircuit {
 struct TaskPlan {
   FinalStates finals;
   int depth = 0, max_repeats = 0;
-  std::vector<std::array<Vec3, 3>> sphere;  // the triangles (shared by every state)
-  std::optional<Approach> approach;         // the certified approach, if any
-  std::string approach_note;                // why there is none (a universal plan then)
-  std::vector<int> initial;                 // the states the plan must cover
-  std::vector<PlanNode> nodes;              // the covered nodes reachable from them, by id
-  std::vector<int> uncovered;               // reachable non-final states without a direction
-  std::vector<NodeBlock> blocks;            // one per uncovered state
-  std::vector<PlanCircuit> circuits;        // soft circuits of the plan
+  std::vector<std::array<Vec3, 3>> sphere;    // the triangles (shared by every state)
+  std::optional<Approach> approach;           // the certified approach, if any
+  std::string approach_note;                  // why there is none (a universal plan then)
+  std::vector<int> initial;                   // the states the plan must cover
+  std::vector<std::vector<int>> node_states;  // every node's states (observation_nodes)
+  std::vector<PlanNode> nodes;                // the covered nodes reachable from them, by id
+  std::vector<int> uncovered;                 // reachable nodes without a direction
+  std::vector<NodeBlock> blocks;              // one per uncovered node
+  std::vector<PlanCircuit> circuits;          // soft circuits of the plan
   // DG-Nom: per state, its possible outcomes over the whole sphere (the
   // union of its triangle labels).
   std::vector<Outcomes> dgnom;
@@ -106,11 +110,15 @@ TaskPlan plan_task(const StateModel& states, const OperatorModel& ops, const Con
                    const PlanOptions& options,
                    const std::function<void(int, int)>& progress = nullptr);
 
-// The node of each non-final state: the state and its configuration-
-// confusable primary states, final ones left out (ascending).
-std::vector<std::vector<int>> node_candidates(const StateModel& states,
-                                              const Confusable& confusable,
-                                              const FinalStates& finals);
+// The plan's nodes: the maximal cliques of the configuration-confusability
+// graph over the non-final primary states (Bron-Kerbosch with a pivot), each
+// ascending, in lexicographic order. Every candidate set `estimate` can
+// return (final states left out) is a clique of that graph: its states share
+// the observed configuration. So it lies in some maximal clique, and in one
+// that holds the true state.
+std::vector<std::vector<int>> observation_nodes(const StateModel& states,
+                                                const Confusable& confusable,
+                                                const FinalStates& finals);
 
 // The direction a plan gives for a triangle: the sum of its (primitive)
 // vertices, scaled to a primitive vector.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstddef>
 #include <map>
+#include <optional>
+#include <stdexcept>
 
 namespace fineplan {
 namespace {
@@ -48,6 +50,42 @@ PlanClaims claims_of(const TaskPlan& plan) {
   return c;
 }
 
+namespace {
+
+std::string nid(int c) {
+  std::string out = std::to_string(c);
+  out.insert(out.begin(), 'n');
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::vector<int>> unheld_candidate_set(const std::vector<std::vector<char>>& adj,
+                                                     int t,
+                                                     const std::vector<std::vector<int>>& nodes) {
+  std::vector<int> nb;
+  for (Index u = 0; u < adj.size(); ++u)
+    if (static_cast<int>(u) != t && adj[at(t)][u] != 0) nb.push_back(static_cast<int>(u));
+  if (nb.size() > 20)
+    throw std::length_error("confusable with " + std::to_string(nb.size()) +
+                            " states: too many for the check of its candidate sets");
+  for (unsigned long mask = 0; mask < (1UL << nb.size()); ++mask) {
+    std::vector<int> set{t};
+    bool clique = true;
+    for (Index i = 0; i < nb.size() && clique; ++i) {
+      if ((mask >> i & 1UL) == 0) continue;
+      for (int u : set) clique = clique && (u == t || adj[at(u)][at(nb[i])] != 0);
+      set.push_back(nb[i]);
+    }
+    if (!clique) continue;
+    std::sort(set.begin(), set.end());
+    if (std::none_of(nodes.begin(), nodes.end(),
+                     [&](const std::vector<int>& node) { return subset(set, node); }))
+      return set;
+  }
+  return std::nullopt;
+}
+
 Verdict verify_plan(const StateModel& states, const OperatorModel& ops,
                     const Confusable& confusable, const PlanClaims& plan) {
   Verdict v;
@@ -65,29 +103,28 @@ Verdict verify_plan(const StateModel& states, const OperatorModel& ops,
                 ", the task's final states are " + list(finals.states));
   std::vector<char> final(at(n));
   for (int f : finals.states) final[at(f)] = 1;
-  // 2. Node ids (each state once).
+  // 2. Node ids (each once) and their candidates (non-final states).
   std::map<int, const PlanClaims::Node*> node_of;
+  std::vector<std::vector<int>> holding(at(n));  // per state, the nodes that hold it
   for (const PlanClaims::Node& node : plan.nodes) {
     ++v.checked;
-    if (node.id < 0 || node.id >= n)
-      return fail("node " + std::to_string(node.id) + ": no such state");
-    if (final[at(node.id)] != 0)
-      return fail("node " + sid(node.id) + ": a final state has no direction");
+    if (node.id < 0) return fail("node " + std::to_string(node.id) + ": not a node id");
     if (!node_of.emplace(node.id, &node).second)
-      return fail("node " + sid(node.id) + ": listed twice");
+      return fail("node " + nid(node.id) + ": listed twice");
+    if (node.candidates.empty() ||
+        !std::is_sorted(node.candidates.begin(), node.candidates.end()) ||
+        std::adjacent_find(node.candidates.begin(), node.candidates.end()) != node.candidates.end())
+      return fail("node " + nid(node.id) + ": its candidates are not an ascending list of states");
+    for (int c : node.candidates) {
+      if (c < 0 || c >= n || final[at(c)] != 0)
+        return fail("node " + nid(node.id) + ": candidate " + std::to_string(c) +
+                    " is not a non-final state");
+      holding[at(c)].push_back(node.id);
+    }
   }
   // 3. Each node's claims.
-  const std::vector<std::vector<int>> members = node_candidates(states, confusable, finals);
   for (const PlanClaims::Node& node : plan.nodes) {
-    const std::string where = "node " + sid(node.id) + ": ";
-    ++v.checked;
-    if (!std::is_sorted(node.candidates.begin(), node.candidates.end()) ||
-        !subset(members[at(node.id)], node.candidates))
-      return fail(where + "candidates " + list(node.candidates) + " miss some of " +
-                  list(members[at(node.id)]) + " (the states the executor may confuse with it)");
-    for (int c : node.candidates)
-      if (c < 0 || c >= n || final[at(c)] != 0)
-        return fail(where + "candidate " + std::to_string(c) + " is not a non-final state");
+    const std::string where = "node " + nid(node.id) + ": ";
     ++v.checked;
     const std::array<Vec3, 3>& tri = node.vertices;
     if (sgn(dot3(cross3(tri[0], tri[1]), tri[2])) <= 0)
@@ -103,6 +140,8 @@ Verdict verify_plan(const StateModel& states, const OperatorModel& ops,
       return fail(where + "its outcomes include " + (node.outcomes.self ? "self" : "free"));
     if (!std::is_sorted(node.outcomes.states.begin(), node.outcomes.states.end()))
       return fail(where + "its outcome states are not sorted");
+    for (int t : node.outcomes.states)
+      if (t < 0 || t >= n) return fail(where + "outcome " + std::to_string(t) + ": no such state");
     for (int c : node.candidates) {
       ++v.checked;
       const Outcomes label = triangle_outcomes(ops, c, tri);
@@ -122,21 +161,17 @@ Verdict verify_plan(const StateModel& states, const OperatorModel& ops,
                     ": the exact outcomes at the direction are not within the triangle's label "
                     "(an internal inconsistency)");
     }
+    // Its successors: every node that holds a non-final outcome.
     ++v.checked;
     std::vector<int> next;
-    for (int t : node.outcomes.states) {
-      if (t < 0 || t >= n) return fail(where + "outcome " + std::to_string(t) + ": no such state");
-      if (final[at(t)] == 0) next.push_back(t);
-    }
+    for (int t : node.outcomes.states)
+      if (final[at(t)] == 0) next.insert(next.end(), holding[at(t)].begin(), holding[at(t)].end());
+    std::sort(next.begin(), next.end());
+    next.erase(std::unique(next.begin(), next.end()), next.end());
     if (next != node.next)
-      return fail(where + "its successors " + list(node.next) + " are not its non-final outcomes " +
-                  list(next));
+      return fail(where + "its successors are not the nodes that hold its non-final outcomes");
   }
-  for (const PlanClaims::Node& node : plan.nodes)
-    for (int t : node.next)
-      if (node_of.count(t) == 0)
-        return fail("node " + sid(node.id) + ": its outcome " + sid(t) + " has no node");
-  // 3. The initial states: the approach's first states, or every non-final
+  // 4. The initial states: the approach's first states, or every non-final
   // state (a universal plan).
   std::vector<int> initial;
   if (plan.approach) {
@@ -164,33 +199,71 @@ Verdict verify_plan(const StateModel& states, const OperatorModel& ops,
     for (int s = 0; s < n; ++s)
       if (final[at(s)] == 0) initial.push_back(s);
   }
-  for (int s : initial) {
+  // 5. Coverage, by brute force over what the executor may see: for every
+  // initial state and every non-final outcome t of a node, every set of
+  // states that holds t and is pairwise configuration-confusable (a
+  // candidate set `estimate` may return with t true) lies in some node.
+  std::vector<std::vector<char>> adj(at(n), std::vector<char>(at(n), 0));
+  for (const ConfusablePair& p : confusable.pairs)
+    if (p.config && p.i < n && p.j < n && final[at(p.i)] == 0 && final[at(p.j)] == 0)
+      adj[at(p.i)][at(p.j)] = adj[at(p.j)][at(p.i)] = 1;
+  std::vector<int> must = initial;
+  for (const PlanClaims::Node& node : plan.nodes)
+    for (int t : node.outcomes.states)
+      if (final[at(t)] == 0) must.push_back(t);
+  std::sort(must.begin(), must.end());
+  must.erase(std::unique(must.begin(), must.end()), must.end());
+  std::vector<std::vector<int>> held;
+  for (const PlanClaims::Node& node : plan.nodes) held.push_back(node.candidates);
+  for (int t : must) {
     ++v.checked;
-    if (node_of.count(s) == 0)
-      return fail("state " + sid(s) + " has no node: the plan does not cover it" +
-                  (plan.approach ? " (a first state of the approach)" : ""));
+    std::optional<std::vector<int>> set;
+    try {
+      set = unheld_candidate_set(adj, t, held);
+    } catch (const std::length_error& e) {
+      return fail("state " + sid(t) + ": " + e.what());
+    }
+    if (set) {
+      const bool first_state = std::find(initial.begin(), initial.end(), t) != initial.end();
+      return fail("the candidate set {" + list(*set) + "} of state " + sid(t) +
+                  (first_state ? (plan.approach ? " (a first state of the approach)" : "")
+                               : " (an outcome of the plan)") +
+                  " lies in no node: the plan does not cover it");
+    }
   }
-  // 4. The graph: a choice model with the plan's one action per node.
+  // 6. The graph: a choice model with the plan's one action per node, node
+  // ids as given, one goal node after them.
+  int goal = 0;
+  for (const PlanClaims::Node& node : plan.nodes) goal = std::max(goal, node.id + 1);
   ChoiceModel model;
-  model.goal.assign(at(n), 0);
-  model.actions.resize(at(n));
-  std::vector<int> action(at(n), -1);
+  model.goal.assign(at(goal + 1), 0);
+  model.goal[at(goal)] = 1;
+  model.actions.resize(at(goal + 1));
+  std::vector<int> action(at(goal + 1), -1);
   std::vector<int> nodes;
-  for (int f : finals.states) model.goal[at(f)] = 1;
   for (const PlanClaims::Node& node : plan.nodes) {
-    model.actions[at(node.id)].push_back({node.outcomes.states, false});
+    std::vector<int> next = node.next;
+    if (std::any_of(node.outcomes.states.begin(), node.outcomes.states.end(),
+                    [&](int t) { return final[at(t)] != 0; }))
+      next.push_back(goal);
+    model.actions[at(node.id)].push_back({next, false});
     action[at(node.id)] = 0;
     nodes.push_back(node.id);
   }
   std::sort(nodes.begin(), nodes.end());
-  for (int s : nodes) {
+  for (int c : nodes) {
     ++v.checked;
-    const std::vector<int> reach = reachable(model, action, {s});
-    if (std::none_of(reach.begin(), reach.end(), [&](int t) { return final[at(t)] != 0; })) {
+    const std::vector<int> reach = reachable(model, action, {c});
+    if (std::find(reach.begin(), reach.end(), goal) == reach.end()) {
       std::vector<int> trapped;
-      for (int t : reach)
-        if (final[at(t)] == 0) trapped.push_back(t);
-      return fail("hard circuit: from " + sid(s) + " the plan's outcomes stay in " + list(trapped) +
+      for (int d : reach)
+        if (d != goal) trapped.push_back(d);
+      std::string names;
+      for (int d : trapped) {
+        if (!names.empty()) names += ' ';
+        names += nid(d);
+      }
+      return fail("hard circuit: from " + nid(c) + " the plan's outcomes stay in " + names +
                   " and never reach the goal");
     }
   }

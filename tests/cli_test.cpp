@@ -538,7 +538,8 @@ TEST(Cli, PlanAndVerifyOnTheDefaultTask) {
   EXPECT_EQ(j["format"], "fineplan-plan 1");
   EXPECT_FALSE(j["complete"].get<bool>());
   EXPECT_EQ(j["goal_nodes"], nlohmann::json::array({27}));
-  EXPECT_EQ(j["uncovered"].size(), 63U);
+  EXPECT_FALSE(j["uncovered"].empty());
+  EXPECT_FALSE(j["approach"]["first_states"].empty());
   EXPECT_EQ(j["dgnom"].size(), 64U);
   EXPECT_TRUE(fs::exists(dot));
   // verify: the incomplete plan is invalid (exit 3) with its first false
@@ -547,7 +548,7 @@ TEST(Cli, PlanAndVerifyOnTheDefaultTask) {
   EXPECT_EQ(v.status, 3) << v.out;
   const auto vj = nlohmann::json::parse(v.out);
   EXPECT_FALSE(vj["valid"].get<bool>());
-  EXPECT_NE(vj["first_false_claim"].get<std::string>().find("has no node"), std::string::npos)
+  EXPECT_NE(vj["first_false_claim"].get<std::string>().find("lies in no node"), std::string::npos)
       << v.out;
   write(d / "junk.json", "{ not json");
   Outcome junk = run("fineplan", "verify default " + (d / "junk.json").string());

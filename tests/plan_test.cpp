@@ -9,12 +9,18 @@
 //     (docs/decisions/0019): every node and every triangle of the sphere is
 //     blocked, checked again triangle by triangle from the states' labels, and
 //     the reason the search gives for each node is true;
+//   - the nodes are the maximal cliques of configuration-confusability
+//     (observation_nodes, Bron-Kerbosch), checked against verify's brute
+//     force over the subsets of every state's neighbours: each candidate set
+//     lies in a node, each node is a clique no state extends, and without any
+//     one node some candidate set lies in no other;
 //   - verify: the plan file's claims survive the JSON round trip; a node
 //     claim (on nodes of one state: with the confusable pairs no node has a
 //     usable triangle) is rejected for each kind of false claim (direction
 //     outside its triangle, margin too large, an outcome left out, a state
-//     that may stick, a confusable state left out, wrong goal nodes), and a
-//     plan without every node is rejected for the state it misses.
+//     that may stick, successors it does not have, wrong goal nodes, the
+//     approach's travel or first states), and a plan without every node is
+//     rejected for the candidate set it misses.
 // Under the sanitizers: depth 1 and no confusable pairs (nodes of one state),
 // the same assertions. Each test builds only what it needs (ctest runs every
 // test in a process of its own): the plan and verify share one test.
@@ -137,14 +143,13 @@ TEST(FinalStates, GoalsThatDoNotDetermineTheConfigurationAreRefused) {
   EXPECT_THROW((void)final_states(none, topology(none)), GoalRefused);
 }
 
-// A node claim for state `s` on the sphere's first triangle whose label for s
-// has neither self nor free (with its true label).
-std::optional<PlanClaims::Node> honest_node(const World& w, const Confusable& confusable, int s) {
-  const std::vector<std::vector<int>> members = node_candidates(w.states, confusable, w.finals);
+// A node claim (node 0) of state `s` alone on the sphere's first triangle
+// whose label for s has neither self nor free (with its true label).
+std::optional<PlanClaims::Node> honest_node(const World& w, int s) {
   for (const auto& tri : w.sphere) {
     PlanClaims::Node node;
-    node.id = s;
-    node.candidates = members[static_cast<Index>(s)];
+    node.id = 0;
+    node.candidates = {s};
     node.vertices = tri;
     node.direction = triangle_centre(tri);
     node.margin_sin2 = margin_sin2(node.direction, tri);
@@ -157,12 +162,55 @@ std::optional<PlanClaims::Node> honest_node(const World& w, const Confusable& co
     }
     if (!ok) continue;
     node.outcomes.states.assign(out.begin(), out.end());
-    for (int t : node.outcomes.states)
-      if (std::find(w.finals.states.begin(), w.finals.states.end(), t) == w.finals.states.end())
-        node.next.push_back(t);
+    if (out.count(s) != 0) node.next.push_back(0);  // the only node, and it holds s
     return node;
   }
   return std::nullopt;
+}
+
+// The nodes are the maximal cliques of configuration-confusability, checked
+// against verify's brute force over the subsets of each state's neighbours:
+// every candidate set lies in a node, each node is a clique no state extends,
+// and without any one node some candidate set lies in no other (called by
+// the test below).
+void nodes_are_the_maximal_cliques() {
+  const World& w = world();
+  const int n = w.ops.size();
+  std::vector<char> final(static_cast<Index>(n));
+  for (int f : w.finals.states) final[static_cast<Index>(f)] = 1;
+  std::vector<std::vector<char>> adj(static_cast<Index>(n),
+                                     std::vector<char>(static_cast<Index>(n)));
+  for (const ConfusablePair& p : w.confusable.pairs)
+    if (p.config && final[static_cast<Index>(p.i)] == 0 && final[static_cast<Index>(p.j)] == 0)
+      adj[static_cast<Index>(p.i)][static_cast<Index>(p.j)] =
+          adj[static_cast<Index>(p.j)][static_cast<Index>(p.i)] = 1;
+  const std::vector<std::vector<int>> nodes = observation_nodes(w.states, w.confusable, w.finals);
+  ASSERT_FALSE(nodes.empty());
+  std::cout << nodes.size() << " nodes (maximal cliques) over "
+            << n - static_cast<int>(w.finals.states.size()) << " non-final states\n";
+  for (int t = 0; t < n; ++t)
+    if (final[static_cast<Index>(t)] == 0) {
+      const auto unheld = unheld_candidate_set(adj, t, nodes);
+      EXPECT_FALSE(unheld) << "s" << t << ": a candidate set in no node";
+    }
+  for (Index c = 0; c < nodes.size(); ++c) {
+    const std::vector<int>& node = nodes[c];
+    for (int a : node)
+      for (int b : node) EXPECT_TRUE(a == b || adj[static_cast<Index>(a)][static_cast<Index>(b)]);
+    for (int u = 0; u < n; ++u) {
+      if (final[static_cast<Index>(u)] != 0 || std::binary_search(node.begin(), node.end(), u))
+        continue;
+      EXPECT_FALSE(std::all_of(
+          node.begin(), node.end(),
+          [&](int a) { return adj[static_cast<Index>(a)][static_cast<Index>(u)] != 0; }))
+          << "n" << c << " is not maximal: s" << u << " extends it";
+    }
+    std::vector<std::vector<int>> others = nodes;
+    others.erase(others.begin() + static_cast<std::ptrdiff_t>(c));
+    const auto unheld = unheld_candidate_set(adj, node.front(), others);
+    ASSERT_TRUE(unheld) << "n" << c << " is held by another node";
+    EXPECT_TRUE(std::includes(node.begin(), node.end(), unheld->begin(), unheld->end()));
+  }
 }
 
 // verify names each false claim (called by the test below, which has built
@@ -178,7 +226,7 @@ void verify_names_each_false_claim() {
   std::optional<PlanClaims::Node> node;
   for (int candidate = 0; candidate < w.ops.size(); ++candidate) {
     if (std::binary_search(w.finals.states.begin(), w.finals.states.end(), candidate)) continue;
-    node = honest_node(w, none, candidate);
+    node = honest_node(w, candidate);
     if (node) {
       s = candidate;
       break;
@@ -196,7 +244,7 @@ void verify_names_each_false_claim() {
   };
   // The honest node passes its own checks; the plan then fails on coverage.
   const std::string honest = verdict(claims);
-  EXPECT_TRUE(honest.find("has no node") != std::string::npos) << honest;
+  EXPECT_TRUE(honest.find("lies in no node") != std::string::npos) << honest;
   auto with = [&](auto edit) {
     PlanClaims c = claims;
     edit(c.nodes[0]);
@@ -215,12 +263,9 @@ void verify_names_each_false_claim() {
         with([](PlanClaims::Node& n) { n.outcomes.states.erase(n.outcomes.states.begin()); });
     EXPECT_NE(dropped.find("do not list"), std::string::npos) << dropped;
   }
-  // A node that leaves out a state the executor may confuse with it: with
-  // the real confusable pairs, the node of one state is short.
-  if (!w.confusable.pairs.empty()) {
-    const std::string missing = verify_plan(w.states, w.ops, w.confusable, claims).first_false;
-    EXPECT_NE(missing.find("candidates"), std::string::npos) << missing;
-  }
+  // Wrong successors: a node the plan does not have.
+  EXPECT_NE(with([](PlanClaims::Node& n) { n.next.push_back(7); }).find("successors"),
+            std::string::npos);
   // A triangle on which the state may stick.
   for (const auto& tri : w.sphere)
     if (triangle_outcomes(w.ops, s, tri).self) {
@@ -257,23 +302,30 @@ TEST(Plan, TheDefaultTaskHasNoPlanEveryReasonHoldsAndVerifyNamesFalseClaims) {
   const int n = w.ops.size();
   std::vector<char> final(static_cast<Index>(n));
   for (int f : plan.finals.states) final[static_cast<Index>(f)] = 1;
-  const std::vector<std::vector<int>> members =
-      node_candidates(w.states, w.confusable, plan.finals);
+  const std::vector<std::vector<int>>& members = plan.node_states;
   std::set<int> covered;
   for (const PlanNode& node : plan.nodes) covered.insert(node.id);
+  // A state whose nodes (the maximal cliques that hold it) all have a plan.
+  auto planned = [&](int t) {
+    for (Index c = 0; c < members.size(); ++c)
+      if (std::binary_search(members[c].begin(), members[c].end(), t) &&
+          covered.count(static_cast<int>(c)) == 0)
+        return false;
+    return true;
+  };
   // Independently of the search: with the covered set the search reports, no
-  // triangle of an uncovered node has only final or covered outcomes and no
+  // triangle of an uncovered node has only final or planned outcomes and no
   // candidate that may stick or lose contact.
-  for (int s : plan.uncovered) {
+  for (int c : plan.uncovered) {
     for (const auto& tri : plan.sphere) {
       bool dead = false, outside = false;
-      for (int m : members[static_cast<Index>(s)]) {
+      for (int m : members[static_cast<Index>(c)]) {
         const Outcomes o = triangle_outcomes(w.ops, m, tri);
         dead = dead || o.self || o.free;
         for (int t : o.states)
-          outside = outside || (final[static_cast<Index>(t)] == 0 && covered.count(t) == 0);
+          outside = outside || (final[static_cast<Index>(t)] == 0 && !planned(t));
       }
-      EXPECT_TRUE(dead || outside) << "s" << s << " has a usable triangle";
+      EXPECT_TRUE(dead || outside) << "n" << c << " has a usable triangle";
     }
   }
   // The reason given for each node is true on its triangle.
@@ -287,7 +339,7 @@ TEST(Plan, TheDefaultTaskHasNoPlanEveryReasonHoldsAndVerifyNamesFalseClaims) {
     for (int m : b.frees) EXPECT_TRUE(triangle_outcomes(w.ops, m, tri).free);
     for (int t : b.outside) {
       EXPECT_EQ(final[static_cast<Index>(t)], 0);
-      EXPECT_EQ(covered.count(t), 0U);
+      EXPECT_FALSE(planned(t));
     }
   }
   // DG-Nom: its arcs are possibly contiguous pairs.
@@ -324,6 +376,7 @@ TEST(Plan, TheDefaultTaskHasNoPlanEveryReasonHoldsAndVerifyNamesFalseClaims) {
   }
   // One process for the plan and verify: the states and operator sets are
   // built once (minutes under the sanitizers).
+  nodes_are_the_maximal_cliques();
   verify_names_each_false_claim();
 }
 
