@@ -54,15 +54,23 @@ if(FINEPLAN_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
 # One function instead of copied blocks: a library target per top-level folder,
-# warnings PRIVATE, the include root PUBLIC.
+# warnings PRIVATE, the include root PUBLIC; each installed and exported as
+# fineplan::NAME (docs/decisions/0022-the-cmake-package.md).
 function(fineplan_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(fineplan_${name} STATIC ${ARG_SOURCES})
   add_library(fineplan::${name} ALIAS fineplan_${name})
-  target_include_directories(fineplan_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  set_target_properties(fineplan_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(fineplan_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fineplan>)
   target_link_libraries(fineplan_${name} PUBLIC ${ARG_DEPS})
   target_compile_options(fineplan_${name} PRIVATE -Wall -Wextra -Wpedantic)
+  install(TARGETS fineplan_${name} EXPORT fineplanTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
 add_subdirectory(kernel)
@@ -72,6 +80,22 @@ add_subdirectory(states)
 add_subdirectory(planner)
 add_subdirectory(io)
 add_subdirectory(apps)
+
+# The CMake package: `cmake --install` puts the libraries, the public headers
+# (no CGAL in them: backend/ stays private) and fineplanConfig.cmake under the
+# prefix; tests/consumer builds against it (tools/test.sh).
+install(DIRECTORY kernel cspace uncertainty states planner io
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fineplan FILES_MATCHING PATTERN "*.h")
+install(EXPORT fineplanTargets NAMESPACE fineplan::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fineplan)
+configure_package_config_file(cmake/fineplanConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/fineplanConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fineplan)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/fineplanConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/fineplanConfig.cmake
+              ${PROJECT_BINARY_DIR}/fineplanConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fineplan)
 if(FINEPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

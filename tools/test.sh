@@ -2,7 +2,9 @@
 # Every test: the release build's suites, then the same suites under
 # AddressSanitizer and UndefinedBehaviorSanitizer (on the smaller fixtures),
 # then the format, tidy and layering checks, and each libFuzzer harness for
-# 30 s (tools/fuzz.sh --ci). Prints each stage's time.
+# 30 s (tools/fuzz.sh --ci); after the release tests, the installed CMake
+# package is used by a project outside the tree (tests/consumer). Prints each
+# stage's time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # ccache keyed on paths relative to the checkout, so another clone (CI's)
@@ -34,6 +36,17 @@ stage "layering" tools/check-layers.sh
 stage "release build" configure_build release
 stage "release tests" ctest --preset release -j"$(nproc)"
 random_counts release
+# The CMake package: install the release build, then build and run a project
+# outside the tree against it with find_package(fineplan) (tests/consumer).
+cmake_package() {
+  rm -rf build/install build/consumer
+  cmake --install build/release --prefix build/install >/dev/null
+  cmake -S tests/consumer -B build/consumer -DCMAKE_PREFIX_PATH="$PWD/build/install" \
+    -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build build/consumer -j"$(nproc)"
+  build/consumer/consumer
+}
+stage "cmake package" cmake_package
 stage "sanitizer build" configure_build debug
 stage "sanitizer tests" ctest --preset debug -j"$(nproc)"
 random_counts debug
