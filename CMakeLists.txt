@@ -11,6 +11,12 @@ endif()
 option(FINEPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FINEPLAN_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FINEPLAN_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# The Python module links the static libraries into a shared object, so they
+# are compiled position-independent when it is on.
+option(FINEPLAN_BUILD_PYTHON "Build the Python bindings (pybind11)" ON)
+if(FINEPLAN_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 set(FINEPLAN_ARITHMETIC "exact" CACHE STRING "Arithmetic policy of the `fineplan` binary: exact or float")
 set_property(CACHE FINEPLAN_ARITHMETIC PROPERTY STRINGS exact float)
 # libFuzzer harnesses (fuzz/, docs/fuzzing.md): clang only, every library
@@ -80,6 +86,9 @@ add_subdirectory(states)
 add_subdirectory(planner)
 add_subdirectory(io)
 add_subdirectory(apps)
+if(FINEPLAN_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The CMake package: `cmake --install` puts the libraries, the public headers
 # (no CGAL in them: backend/ stays private) and fineplanConfig.cmake under the

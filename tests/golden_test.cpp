@@ -82,7 +82,10 @@ void add_pictures(Sections& out, const std::string& key, const fs::path& dir) {
 
 std::string contact_names(const nlohmann::json& contacts) {
   std::string s;
-  for (const auto& c : contacts) s += (s.empty() ? "" : ",") + c.get<std::string>();
+  for (const auto& c : contacts) {
+    if (!s.empty()) s += ',';
+    s += c.get<std::string>();
+  }
   return s.empty() ? "-" : s;
 }
 

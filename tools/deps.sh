@@ -7,6 +7,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   graphviz librsvg2-bin
+  pybind11-dev python3-dev python3-pytest
 )
 if [ "${1:-}" = "--dev" ]; then packages+=(clang-format clang-tidy valgrind); fi
 missing=()

@@ -62,7 +62,7 @@ t0=$(now)
 export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true  # objects shared across checkouts
 cmake -S . -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 \
   -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DFINEPLAN_FUZZ=ON \
-  -DFINEPLAN_BUILD_TESTS=OFF -DFINEPLAN_BUILD_BENCH=OFF \
+  -DFINEPLAN_BUILD_TESTS=OFF -DFINEPLAN_BUILD_BENCH=OFF -DFINEPLAN_BUILD_PYTHON=OFF \
   -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" >/dev/null
 cmake --build build/fuzz -j"$(nproc)" --target "${harnesses[@]}"
 echo "fuzz: build $(elapsed "$t0") s"

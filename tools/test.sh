@@ -3,8 +3,9 @@
 # AddressSanitizer and UndefinedBehaviorSanitizer (on the smaller fixtures),
 # then the format, tidy and layering checks, and each libFuzzer harness for
 # 30 s (tools/fuzz.sh --ci); after the release tests, the installed CMake
-# package is used by a project outside the tree (tests/consumer). Prints each
-# stage's time.
+# package is used by a project outside the tree (tests/consumer) and the
+# Python bindings are checked with pytest (tests/python). Prints each stage's
+# time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # ccache keyed on paths relative to the checkout, so another clone (CI's)
@@ -47,6 +48,10 @@ cmake_package() {
   build/consumer/consumer
 }
 stage "cmake package" cmake_package
+# The Python bindings against the command line (tests/python), with Debian's
+# interpreter (the one python3-dev's headers and python3-pytest belong to).
+stage "python bindings" env PYTHONPATH=build/release/python \
+  FINEPLAN_BIN=build/release/apps/fineplan /usr/bin/python3 -m pytest -q tests/python
 stage "sanitizer build" configure_build debug
 stage "sanitizer tests" ctest --preset debug -j"$(nproc)"
 random_counts debug

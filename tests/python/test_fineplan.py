@@ -1,0 +1,91 @@
+"""The Python bindings (python/fineplan) against the command line: the same
+task gives the same answers through both (run by tools/test.sh with
+PYTHONPATH=build/release/python and FINEPLAN_BIN=build/release/apps/fineplan)."""
+
+import json
+import os
+import subprocess
+from fractions import Fraction
+
+import pytest
+
+import fineplan
+
+FINEPLAN = os.environ.get("FINEPLAN_BIN", "build/release/apps/fineplan")
+
+
+def cli(*args):
+    out = subprocess.run([FINEPLAN, *args], capture_output=True, text=True, check=False)
+    return out.returncode, out.stdout
+
+
+@pytest.fixture(scope="module")
+def task():
+    return fineplan.default_task()
+
+
+def test_classify_agrees_with_the_command_line(task):
+    for x, y, phi in [(50, 25, 0), (Fraction(90), Fraction(38), "t=-1/7"), ("100", "100", "0")]:
+        mine = task.classify(x, y, phi)
+        status, text = cli("classify", "default", str(x), str(y), str(phi))
+        assert status == 0
+        theirs = json.loads(text)
+        assert mine["class"] == theirs["class"]
+        assert mine["contacts"] == theirs["contacts"]
+        assert mine["order"] == theirs["order"]
+    goal = task.classify(50, 25, 0)
+    assert goal["class"] == "contact" and len(goal["contacts"]) == 6
+
+
+def test_exact_numbers_are_fractions(task):
+    out = task.classify(50, 25, 0)
+    assert isinstance(out["orientation"]["t"], Fraction)
+    assert isinstance(out["orientation"]["deg"], str)  # a decimal stays text
+    assert fineplan.exact(["-7/3", "12", "v1/corner.e2", "1.5"]) == [
+        Fraction(-7, 3), Fraction(12), "v1/corner.e2", "1.5"]
+
+
+def test_topology_agrees_with_the_command_line(task, tmp_path):
+    topo = task.topology()
+    path = tmp_path / "cspace.json"
+    status, _ = cli("cspace", "default", "--json", str(path))
+    assert status == 0
+    theirs = json.loads(path.read_text())
+    assert len(topo["states"]) == len(theirs["states"])
+    assert [s["contacts"] for s in topo["states"]] == [s["contacts"] for s in theirs["states"]]
+
+
+def test_outcomes_agree_with_the_command_line(task):
+    mine = task.outcomes(50, 25, 0, (-1, -1, 0))
+    status, text = cli("outcomes", "default", "50", "25", "0", "-1", "-1", "0")
+    assert status == 0
+    assert mine == fineplan.exact(json.loads(text))
+
+
+def test_a_refused_task_raises_with_the_message():
+    with pytest.raises(fineplan.TaskError) as err:
+        fineplan.parse("format: 1\nstatic: [\n", "broken.yaml")
+    assert "broken.yaml" in str(err.value)
+    with pytest.raises(ValueError):
+        fineplan.default_task().classify("ten", 0, 0)
+    with pytest.raises(TypeError):
+        fineplan.default_task().classify(1.5, 0, 0)
+
+
+def test_plan_and_verify_agree_with_the_command_line(task, tmp_path):
+    plan = task.plan(depth=1)
+    path = tmp_path / "plan.json"
+    status, _ = cli("plan", "default", "--depth", "1", "--json", str(path))
+    theirs = fineplan.exact(json.loads(path.read_text()))
+    assert status == (0 if plan["complete"] else 3)
+    assert plan["complete"] == theirs["complete"]
+    assert plan["approach"]["first_states"] == theirs["approach"]["first_states"]
+    assert plan["approach"]["direction"] == theirs["approach"]["direction"]
+    assert all(isinstance(c, Fraction) for c in plan["approach"]["direction"])
+    assert len(plan["uncovered"]) == len(theirs["uncovered"])
+    assert "approach:" in task.plan_table()
+    mine = task.verify(plan)
+    status, text = cli("verify", "default", str(path))
+    assert mine == json.loads(text)
+    assert mine["valid"] == (status == 0)
+    assert task.verify(str(path)) == mine
