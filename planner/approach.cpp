@@ -70,7 +70,9 @@ Point2 cut_point(const ContactModel& model, const BasicContact& c, const TurnRan
 // Does the contact's CU over the observed orientations phi meet the convex
 // polygon (or segment, or point) `poly`?
 bool cu_meets(const ContactModel& model, const ContactEnvelope& env,
-              const std::vector<Point2>& poly, const TurnRange& phi) {
+              const std::vector<Point2>& given, const TurnRange& phi) {
+  // Its hull, so that a box of no size (no tolerance) is a point or a segment.
+  const std::vector<Point2> poly = hull(given);
   const TurnRange theta = widened(phi, env);
   const BasicContact& c = model.contacts().at(static_cast<Index>(env.contact));
   if (in_convex(poly, cut_point(model, c, theta))) return true;

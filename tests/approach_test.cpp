@@ -8,7 +8,8 @@
 // touch must come before the claimed travel and every vertex-edge pair
 // touching there must be a claimed contact. And check_approach rejects each
 // kind of false claim: a shorter travel, a contact left out, a first state
-// left out.
+// left out. Without any tolerance (boxes of no size) the approach exists and
+// the nominal path's first touch is claimed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -97,6 +98,68 @@ std::vector<P> part_at(const std::vector<P>& part, const Path& p, double s) {
   return out;
 }
 
+// The first touch of the straight path p in the real task: marching in steps
+// of 0.005 up to twice `travel`, then 60 bisections; s < 0 when none. The
+// vertex-edge pairs within 1e-6 mm there, by name.
+struct Touch {
+  bool started_free = true;
+  double s = -1;
+  std::vector<std::string> pairs;
+};
+
+Touch first_touch(const Task& real, const Path& p, double travel) {
+  const std::vector<P> part = to_p(real.moving.vertices);
+  std::vector<std::vector<P>> statics;
+  for (const StaticObject& o : real.statics) statics.push_back(to_p(o.vertices));
+  auto hits = [&](double s) {
+    const std::vector<P> at = part_at(part, p, s);
+    return std::any_of(statics.begin(), statics.end(),
+                       [&](const std::vector<P>& o) { return overlap(at, o); });
+  };
+  Touch out;
+  if (hits(0)) {
+    out.started_free = false;
+    return out;
+  }
+  double lo = 0, hi = -1;
+  for (double s = 0.005; s <= 2 * travel; s += 0.005)
+    if (hits(s)) {
+      hi = s;
+      break;
+    } else {
+      lo = s;
+    }
+  if (hi < 0) return out;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = (lo + hi) / 2;
+    (hits(mid) ? hi : lo) = mid;
+  }
+  out.s = hi;
+  const std::vector<P> at = part_at(part, p, hi);
+  for (std::size_t o = 0; o < statics.size(); ++o) {
+    const std::vector<P>& A = statics[o];
+    const std::string& obj = real.statics[o].name;
+    for (std::size_t i = 0; i < at.size(); ++i)
+      for (std::size_t j = 0; j < A.size(); ++j) {
+        auto name = [&](char mine, char theirs) {
+          std::string n(1, mine);
+          n += std::to_string(i);
+          n += '/';
+          n += obj;
+          n += '.';
+          n += theirs;
+          n += std::to_string(j);
+          return n;
+        };
+        if (segment_distance(at[i], A[j], A[(j + 1) % A.size()]) < 1e-6)
+          out.pairs.push_back(name('v', 'e'));
+        if (segment_distance(A[j], at[i], at[(i + 1) % at.size()]) < 1e-6)
+          out.pairs.push_back(name('e', 'v'));
+      }
+  }
+  return out;
+}
+
 TEST(Approach, FirstContactsInDeviatedWorldsAreClaimedAndFalseClaimsAreRejected) {
   const ContactModel model{parse_task(default_task_text(), "default")};
   const Topology topo = topology(model);
@@ -130,9 +193,6 @@ TEST(Approach, FirstContactsInDeviatedWorldsAreClaimedAndFalseClaimsAreRejected)
   for (int w = 0; w < kWorlds; ++w) {
     const auto d = draw_deviation(task, bounds, sampler, static_cast<int>(sampler.below(3)) - 1);
     const Task real = deviated_task(task, d);
-    const std::vector<P> part = to_p(real.moving.vertices);
-    std::vector<std::vector<P>> statics;
-    for (const StaticObject& o : real.statics) statics.push_back(to_p(o.vertices));
     // The observed start in its box, the real pose off it.
     const Point2 off = sampler.in_disc(bounds.eps_pr);
     const double er = bounds.eps_phi_r_deg.get_d() * deg * sampler.uniform(-1, 1);
@@ -154,51 +214,12 @@ TEST(Approach, FirstContactsInDeviatedWorldsAreClaimedAndFalseClaimsAreRejected)
     p.vx = tx + px * tn * u[0];
     p.vy = ty + py * tn * u[1];
     p.vphi = (tq + pq * tn * u[2]) / rho;
-    auto hits = [&](double s) {
-      const std::vector<P> at = part_at(part, p, s);
-      return std::any_of(statics.begin(), statics.end(),
-                         [&](const std::vector<P>& o) { return overlap(at, o); });
-    };
-    ASSERT_FALSE(hits(0)) << "world " << w << ": the start overlaps";
-    double lo = 0, hi = -1;
-    for (double s = 0.005; s <= 2 * travel; s += 0.005)
-      if (hits(s)) {
-        hi = s;
-        break;
-      } else {
-        lo = s;
-      }
-    ASSERT_GT(hi, 0) << "world " << w << ": no contact within twice the travel";
-    for (int i = 0; i < 60; ++i) {
-      const double mid = (lo + hi) / 2;
-      (hits(mid) ? hi : lo) = mid;
-    }
-    EXPECT_LE(hi, travel) << "world " << w << ": first touch after the claimed travel";
+    const Touch touch = first_touch(real, p, travel);
+    ASSERT_TRUE(touch.started_free) << "world " << w << ": the start overlaps";
+    ASSERT_GT(touch.s, 0) << "world " << w << ": no contact within twice the travel";
+    EXPECT_LE(touch.s, travel) << "world " << w << ": first touch after the claimed travel";
     ++touched;
-    // The touching vertex-edge pairs at the first touch.
-    const std::vector<P> at = part_at(part, p, hi);
-    std::vector<std::string> touching;
-    for (std::size_t o = 0; o < statics.size(); ++o) {
-      const std::vector<P>& A = statics[o];
-      const std::string obj = real.statics[o].name;
-      for (std::size_t i = 0; i < at.size(); ++i)
-        for (std::size_t j = 0; j < A.size(); ++j) {
-          auto name = [&](char mine, char theirs) {
-            std::string n(1, mine);
-            n += std::to_string(i);
-            n += '/';
-            n += obj;
-            n += '.';
-            n += theirs;
-            n += std::to_string(j);
-            return n;
-          };
-          if (segment_distance(at[i], A[j], A[(j + 1) % A.size()]) < 1e-6)
-            touching.push_back(name('v', 'e'));
-          if (segment_distance(A[j], at[i], at[(i + 1) % at.size()]) < 1e-6)
-            touching.push_back(name('e', 'v'));
-        }
-    }
+    const std::vector<std::string>& touching = touch.pairs;
     EXPECT_FALSE(touching.empty()) << "world " << w;
     for (const std::string& name : touching)
       EXPECT_TRUE(claimed.count(name))
@@ -224,6 +245,36 @@ TEST(Approach, FirstContactsInDeviatedWorldsAreClaimedAndFalseClaimsAreRejected)
       check_approach(model, topo, cu, *task.start, a->direction, a->travel, a->contacts, no_states)
           .find("first state"),
       std::string::npos);
+}
+
+// Without any tolerance the boxes have no size (a point and a segment): the
+// approach still exists, and the nominal path's first touch is claimed.
+TEST(Approach, WithoutToleranceTheBoxesArePointsAndTheClaimHolds) {
+  const Task task = testing_support::zero_tolerances(parse_task(default_task_text(), "default"));
+  const ContactModel model{task};
+  const Topology topo = topology(model);
+  const Envelopes cu = envelopes(model, topo, Variant::CU, default_envelope_slack(task));
+  std::string why;
+  const auto a = best_approach(model, topo, cu, *task.start, task.goal->configuration, &why);
+  ASSERT_TRUE(a) << why;
+  EXPECT_EQ(
+      check_approach(model, topo, cu, *task.start, a->direction, a->travel, a->contacts, a->states),
+      "");
+  Path p;
+  p.x = task.start->x.get_d();
+  p.y = task.start->y.get_d();
+  p.phi = 2 * std::atan(task.start->phi.t().get_d());
+  p.vx = a->direction[0].get_d();
+  p.vy = a->direction[1].get_d();
+  p.vphi = a->direction[2].get_d() / task.rho.get_d();
+  const Touch touch = first_touch(task, p, a->travel.get_d());
+  ASSERT_GT(touch.s, 0);
+  EXPECT_LE(touch.s, a->travel.get_d());
+  ASSERT_FALSE(touch.pairs.empty());
+  for (const std::string& name : touch.pairs)
+    EXPECT_NE(std::find(a->contact_names.begin(), a->contact_names.end(), name),
+              a->contact_names.end())
+        << name;
 }
 
 }  // namespace
