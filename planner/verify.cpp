@@ -52,6 +52,8 @@ PlanClaims claims_of(const TaskPlan& plan) {
 
 namespace {
 
+constexpr int kMaxNodeId = 1000000;
+
 std::string nid(int c) {
   std::string out = std::to_string(c);
   out.insert(out.begin(), 'n');
@@ -108,7 +110,11 @@ Verdict verify_plan(const StateModel& states, const OperatorModel& ops,
   std::vector<std::vector<int>> holding(at(n));  // per state, the nodes that hold it
   for (const PlanClaims::Node& node : plan.nodes) {
     ++v.checked;
-    if (node.id < 0) return fail("node " + std::to_string(node.id) + ": not a node id");
+    // Ids index the goal's choice model below: bounded, so a file cannot make
+    // it huge.
+    if (node.id < 0 || node.id > kMaxNodeId)
+      return fail("node " + std::to_string(node.id) + ": not a node id (0 to " +
+                  std::to_string(kMaxNodeId) + ")");
     if (!node_of.emplace(node.id, &node).second)
       return fail("node " + nid(node.id) + ": listed twice");
     if (node.candidates.empty() ||

@@ -263,6 +263,9 @@ void verify_names_each_false_claim() {
         with([](PlanClaims::Node& n) { n.outcomes.states.erase(n.outcomes.states.begin()); });
     EXPECT_NE(dropped.find("do not list"), std::string::npos) << dropped;
   }
+  // A node id no plan has (it would size the check's graph).
+  EXPECT_NE(with([](PlanClaims::Node& n) { n.id = 2147483647; }).find("not a node id"),
+            std::string::npos);
   // Wrong successors: a node the plan does not have.
   EXPECT_NE(with([](PlanClaims::Node& n) { n.next.push_back(7); }).find("successors"),
             std::string::npos);
