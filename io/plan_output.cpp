@@ -31,14 +31,19 @@ std::string margin_deg(const Rational& sin2) {
   return buf;
 }
 
-std::string states_text(const std::vector<int>& ids) {
+// "s0 s11 s12" (or "n0 n3" with prefix 'n'), "-" when empty.
+std::string ids_text(const std::vector<int>& ids, char prefix) {
   std::string s;
   for (int id : ids) {
     if (!s.empty()) s += ' ';
-    s += 's';
+    s += prefix;
     s += std::to_string(id);
   }
   return s.empty() ? "-" : s;
+}
+
+std::string states_text(const std::vector<int>& ids) {
+  return ids_text(ids, 's');
 }
 
 // "n3 {s0 s11 s12}": a node and its states.
@@ -49,16 +54,6 @@ std::string node_text(int id, const std::vector<int>& states) {
   s += states_text(states);
   s += '}';
   return s;
-}
-
-std::string nodes_text(const std::vector<int>& ids) {
-  std::string s;
-  for (int id : ids) {
-    if (!s.empty()) s += ' ';
-    s += 'n';
-    s += std::to_string(id);
-  }
-  return s.empty() ? "-" : s;
 }
 
 std::string outcome_text(const Outcomes& o) {
@@ -316,7 +311,7 @@ std::string plan_table(const ContactModel& model, const TaskPlan& plan) {
     }
   }
   for (const PlanCircuit& c : plan.circuits)
-    out << "  soft circuit " << nodes_text(c.nodes) << " (at most " << plan.max_repeats
+    out << "  soft circuit " << ids_text(c.nodes, 'n') << " (at most " << plan.max_repeats
         << " repetitions)\n";
   std::size_t shown = 0;
   for (const NodeBlock& b : plan.blocks) {

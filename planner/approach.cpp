@@ -166,19 +166,10 @@ bool end_in_obstacle(const ContactModel& model, const Envelopes& cu, const Prism
   return p.ok && box_is(model, cu, p.end_box[0], p.end_box[1], p.phi, ConfigClass::Obstacle);
 }
 
-}  // namespace
-
-bool start_certainly_free(const ContactModel& model, const Envelopes& cu,
-                          const Configuration& start) {
-  const Prism p =
-      prism(model.task(), start, Vec3{Rational(1), Rational(0), Rational(0)}, Rational(0));
-  return p.ok && box_is(model, cu, p.start_box[0], p.start_box[1], p.start_phi, ConfigClass::Free);
-}
-
-std::optional<Approach> approach_along(const ContactModel& model, const Topology& topo,
-                                       const Envelopes& cu, const Configuration& start,
-                                       const Vec3& t) {
-  if (!start_certainly_free(model, cu, start)) return std::nullopt;
+// The approach along t from a start whose box is in ClI (best_approach checks
+// it once).
+std::optional<Approach> along(const ContactModel& model, const Topology& topo, const Envelopes& cu,
+                              const Configuration& start, const Vec3& t) {
   const Task& task = model.task();
   // The travel: doubling while the end box is still in ClI, then in steps of
   // 1 (of s; |t| mm) from the last free travel to the first that puts it in
@@ -234,6 +225,15 @@ std::optional<Approach> approach_along(const ContactModel& model, const Topology
   return a;
 }
 
+}  // namespace
+
+bool start_certainly_free(const ContactModel& model, const Envelopes& cu,
+                          const Configuration& start) {
+  const Prism p =
+      prism(model.task(), start, Vec3{Rational(1), Rational(0), Rational(0)}, Rational(0));
+  return p.ok && box_is(model, cu, p.start_box[0], p.start_box[1], p.start_phi, ConfigClass::Free);
+}
+
 std::vector<Vec3> approach_directions(const Configuration& start,
                                       const std::optional<Configuration>& goal) {
   std::vector<Vec3> out;
@@ -266,7 +266,7 @@ std::optional<Approach> best_approach(const ContactModel& model, const Topology&
   }
   std::optional<Approach> best;
   for (const Vec3& t : approach_directions(start, goal)) {
-    std::optional<Approach> a = approach_along(model, topo, cu, start, t);
+    std::optional<Approach> a = along(model, topo, cu, start, t);
     if (!a) continue;
     if (!best || a->states.size() < best->states.size() ||
         (a->states.size() == best->states.size() && a->contacts.size() < best->contacts.size()))
@@ -281,12 +281,11 @@ std::optional<Approach> best_approach(const ContactModel& model, const Topology&
 }
 
 std::string check_approach(const ContactModel& model, const Topology& topo, const Envelopes& cu,
-                           const Configuration& start, const Vec3& t, const Rational& travel,
-                           const std::vector<int>& contacts, const std::vector<int>& states) {
+                           const Vec3& t, const Rational& travel, const std::vector<int>& contacts,
+                           const std::vector<int>& states) {
   const Task& task = model.task();
-  if (!task.start || task.start->x != start.x || task.start->y != start.y ||
-      !(task.start->phi == start.phi))
-    return "the approach starts from another configuration than the task's start";
+  if (!task.start) return "the task has no start";
+  const Configuration& start = *task.start;
   if (sgn(t[0]) == 0 && sgn(t[1]) == 0 && sgn(t[2]) == 0) return "the approach direction is zero";
   if (sgn(travel) <= 0) return "the approach travel is not positive";
   if (!start_certainly_free(model, cu, start))

@@ -56,29 +56,18 @@ struct Approach {
   std::vector<int> states;                 // the primary states whose contact set lies in K
 };
 
-// Why no approach: the start is not certainly free, or none of the tried
-// directions gives a certified first contact.
-struct ApproachFailure {
-  std::string reason;
-};
-
-// The approach along t from the start (nullopt when the start box is not in
-// ClI, when no travel up to s = 4096 puts the end box in CiI within 64 steps
-// of 1 after its first touch, or when Phi reaches a radian either way). `cu`: the CU envelopes
-// (every source).
-std::optional<Approach> approach_along(const ContactModel& model, const Topology& topo,
-                                       const Envelopes& cu, const Configuration& start,
-                                       const Vec3& t);
-
 // Is the start box in ClI? (the first claim; also used to refuse a start)
 bool start_certainly_free(const ContactModel& model, const Envelopes& cu,
                           const Configuration& start);
 
 // The directions tried, t_q = 0: (a, b) with a, b in {-2..2} primitive, those
 // closer in angle to the goal first (all of them when there is no goal
-// configuration). The approach kept: the fewest first states, then the
-// fewest contacts, then the first in that order (the search stops at one
-// state of one contact).
+// configuration). best_approach checks the start box once, then tries each
+// direction: none when no travel up to s = 4096 puts the end box in CiI
+// within 64 steps of 1 after its first touch, or when Phi reaches a radian
+// either way. The approach kept: the fewest first states, then the fewest
+// contacts, then the first in that order (the search stops at one state of
+// one contact). `cu`: the CU envelopes (every source).
 std::vector<Vec3> approach_directions(const Configuration& start,
                                       const std::optional<Configuration>& goal);
 std::optional<Approach> best_approach(const ContactModel& model, const Topology& topo,
@@ -86,11 +75,11 @@ std::optional<Approach> best_approach(const ContactModel& model, const Topology&
                                       const std::optional<Configuration>& goal,
                                       std::string* why = nullptr);
 
-// verify's re-check of an approach's claims (start, direction, travel, the
-// contacts and states) against the task: the first false one in words, or
-// empty when all hold.
+// verify's re-check of an approach's claims (direction, travel, the contacts
+// and states) against the task, from its start: the first false one in
+// words, or empty when all hold.
 std::string check_approach(const ContactModel& model, const Topology& topo, const Envelopes& cu,
-                           const Configuration& start, const Vec3& t, const Rational& travel,
-                           const std::vector<int>& contacts, const std::vector<int>& states);
+                           const Vec3& t, const Rational& travel, const std::vector<int>& contacts,
+                           const std::vector<int>& states);
 
 }  // namespace fineplan

@@ -52,18 +52,27 @@ Rational margin_sin2(const Vec3& t, const std::array<Vec3, 3>& tri) {
   return *best;
 }
 
+std::vector<std::vector<char>> confusability_graph(int n, const Confusable& confusable,
+                                                   const FinalStates& finals) {
+  std::vector<char> final(at(n));
+  for (int f : finals.states)
+    if (f >= 0 && f < n) final[at(f)] = 1;
+  std::vector<std::vector<char>> adj(at(n), std::vector<char>(at(n), 0));
+  for (const ConfusablePair& p : confusable.pairs) {
+    if (!p.config || p.i < 0 || p.j < 0 || p.i >= n || p.j >= n || p.i == p.j) continue;
+    if (final[at(p.i)] == 0 && final[at(p.j)] == 0)
+      adj[at(p.i)][at(p.j)] = adj[at(p.j)][at(p.i)] = 1;
+  }
+  return adj;
+}
+
 std::vector<std::vector<int>> observation_nodes(const StateModel& states,
                                                 const Confusable& confusable,
                                                 const FinalStates& finals) {
   const int n = static_cast<int>(states.states().size());
   std::vector<char> final(at(n));
   for (int f : finals.states) final[at(f)] = 1;
-  std::vector<std::vector<char>> adj(at(n), std::vector<char>(at(n), 0));
-  for (const ConfusablePair& p : confusable.pairs) {
-    if (!p.config || p.i >= n || p.j >= n || p.i == p.j) continue;
-    if (final[at(p.i)] == 0 && final[at(p.j)] == 0)
-      adj[at(p.i)][at(p.j)] = adj[at(p.j)][at(p.i)] = 1;
-  }
+  const std::vector<std::vector<char>> adj = confusability_graph(n, confusable, finals);
   // Bron-Kerbosch with a pivot of most neighbours in P (Tomita et al. 2006).
   std::vector<std::vector<int>> out;
   std::vector<int> r;

@@ -110,6 +110,12 @@ TaskPlan plan_task(const StateModel& states, const OperatorModel& ops, const Con
                    const PlanOptions& options,
                    const std::function<void(int, int)>& progress = nullptr);
 
+// The configuration-confusability graph over the non-final primary states:
+// adj[i][j] = 1 when the pair (i, j) is configuration-confusable (states/
+// confusable.h), both states non-final and i != j; n x n.
+std::vector<std::vector<char>> confusability_graph(int n, const Confusable& confusable,
+                                                   const FinalStates& finals);
+
 // The plan's nodes: the maximal cliques of the configuration-confusability
 // graph over the non-final primary states (Bron-Kerbosch with a pivot), each
 // ascending, in lexicographic order. Every candidate set `estimate` can

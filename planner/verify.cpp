@@ -192,9 +192,9 @@ Verdict verify_plan(const StateModel& states, const OperatorModel& ops,
       if (it == all.end()) return fail("approach: no contact " + name + " in the task");
       contacts.push_back(static_cast<int>(it - all.begin()));
     }
-    const std::string wrong = check_approach(
-        model, states.topology(), states.cu(), *model.task().start, plan.approach->direction,
-        plan.approach->travel, contacts, plan.approach->first_states);
+    const std::string wrong =
+        check_approach(model, states.topology(), states.cu(), plan.approach->direction,
+                       plan.approach->travel, contacts, plan.approach->first_states);
     if (!wrong.empty()) return fail("approach: " + wrong);
     for (int s : plan.approach->first_states) {
       if (s < 0 || s >= n)
@@ -209,10 +209,7 @@ Verdict verify_plan(const StateModel& states, const OperatorModel& ops,
   // initial state and every non-final outcome t of a node, every set of
   // states that holds t and is pairwise configuration-confusable (a
   // candidate set `estimate` may return with t true) lies in some node.
-  std::vector<std::vector<char>> adj(at(n), std::vector<char>(at(n), 0));
-  for (const ConfusablePair& p : confusable.pairs)
-    if (p.config && p.i < n && p.j < n && final[at(p.i)] == 0 && final[at(p.j)] == 0)
-      adj[at(p.i)][at(p.j)] = adj[at(p.j)][at(p.i)] = 1;
+  const std::vector<std::vector<char>> adj = confusability_graph(n, confusable, finals);
   std::vector<int> must = initial;
   for (const PlanClaims::Node& node : plan.nodes)
     for (int t : node.outcomes.states)

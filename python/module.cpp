@@ -78,21 +78,21 @@ class PyTask {
   std::string topology_text() { return topology_json(model_, topo()).dump(); }
   std::string outcomes_text(const std::string& x, const std::string& y, const std::string& phi,
                             const std::string& tx, const std::string& ty, const std::string& tq) {
-    const Orientation o = orientation(phi);
-    const Classification c = classify<ExactPolicy>(model_, number(x, "x"), number(y, "y"), o);
-    if (c.kind != ConfigClass::Contact)
-      throw std::invalid_argument("the configuration is not in contact; give one in a state");
+    const ConfigurationLocation loc =
+        locate(model_, topo(), number(x, "x"), number(y, "y"), orientation(phi));
+    if (loc.state < 0)
+      throw std::invalid_argument(
+          "the configuration is not in contact (locate: " +
+          std::string(loc.classification.kind == ConfigClass::Free ? "free" : "in the obstacle") +
+          "); give one in a contact state");
     const Vec3 t{number(tx, "tx"), number(ty, "ty"), number(tq, "tq")};
     if (sgn(t[0]) == 0 && sgn(t[1]) == 0 && sgn(t[2]) == 0)
       throw std::invalid_argument("the direction is zero");
-    for (const PrimaryState& s : topo().states.states)
-      if (s.contacts == c.contacts) {
-        const nlohmann::json out = {
-            {"state", {{"id", s.id}, {"contacts", contacts_json(model_, s.contacts)}}},
-            {"outcomes", outcomes_json(model_, topo(), ops().outcomes(s.id, t, Phase::Two))}};
-        return out.dump();
-      }
-    throw std::invalid_argument("the configuration's contact set is not a primary state's");
+    const PrimaryState& s = topo().states.states[static_cast<std::size_t>(loc.state)];
+    const nlohmann::json out = {
+        {"state", {{"id", s.id}, {"contacts", contacts_json(model_, s.contacts)}}},
+        {"outcomes", outcomes_json(model_, topo(), ops().outcomes(s.id, t, Phase::Two))}};
+    return out.dump();
   }
   std::string plan_text(int depth, int max_repeats) {
     if (depth < 0 || depth > 6) throw std::invalid_argument("depth: from 0 to 6");

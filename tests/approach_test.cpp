@@ -22,6 +22,7 @@
 #include "cspace/topology.h"
 #include "io/task_yaml.h"
 #include "planner/approach.h"
+#include "tests/support/contact_oracle.h"
 #include "tests/support/deviated_world.h"
 #include "tests/support/sanitized.h"
 
@@ -141,20 +142,10 @@ Touch first_touch(const Task& real, const Path& p, double travel) {
     const std::string& obj = real.statics[o].name;
     for (std::size_t i = 0; i < at.size(); ++i)
       for (std::size_t j = 0; j < A.size(); ++j) {
-        auto name = [&](char mine, char theirs) {
-          std::string n(1, mine);
-          n += std::to_string(i);
-          n += '/';
-          n += obj;
-          n += '.';
-          n += theirs;
-          n += std::to_string(j);
-          return n;
-        };
         if (segment_distance(at[i], A[j], A[(j + 1) % A.size()]) < 1e-6)
-          out.pairs.push_back(name('v', 'e'));
+          out.pairs.push_back(testing_support::contact_name('v', i, obj, 'e', j));
         if (segment_distance(A[j], at[i], at[(i + 1) % at.size()]) < 1e-6)
-          out.pairs.push_back(name('e', 'v'));
+          out.pairs.push_back(testing_support::contact_name('e', i, obj, 'v', j));
       }
   }
   return out;
@@ -174,9 +165,7 @@ TEST(Approach, FirstContactsInDeviatedWorldsAreClaimedAndFalseClaimsAreRejected)
   std::cout << "approach (" << to_string(a->direction[0]) << ", " << to_string(a->direction[1])
             << ", " << to_string(a->direction[2]) << "), travel " << to_string(a->travel) << ", "
             << a->contacts.size() << " contacts, " << a->states.size() << " first states\n";
-  EXPECT_EQ(
-      check_approach(model, topo, cu, *task.start, a->direction, a->travel, a->contacts, a->states),
-      "");
+  EXPECT_EQ(check_approach(model, topo, cu, a->direction, a->travel, a->contacts, a->states), "");
 
   const auto bounds = deviation_bounds(task);
   Sampler sampler(20261221);
@@ -230,21 +219,18 @@ TEST(Approach, FirstContactsInDeviatedWorldsAreClaimedAndFalseClaimsAreRejected)
             << " velocities on the ellipsoid's surface: every first touch claimed\n";
 
   // False claims.
-  EXPECT_NE(check_approach(model, topo, cu, *task.start, a->direction, a->travel / 4, a->contacts,
-                           a->states),
+  EXPECT_NE(check_approach(model, topo, cu, a->direction, a->travel / 4, a->contacts, a->states),
             "");
   if (!a->contacts.empty()) {
     std::vector<int> fewer(a->contacts.begin() + 1, a->contacts.end());
-    EXPECT_NE(
-        check_approach(model, topo, cu, *task.start, a->direction, a->travel, fewer, a->states)
-            .find("does not claim"),
-        std::string::npos);
+    EXPECT_NE(check_approach(model, topo, cu, a->direction, a->travel, fewer, a->states)
+                  .find("does not claim"),
+              std::string::npos);
   }
   std::vector<int> no_states;
-  EXPECT_NE(
-      check_approach(model, topo, cu, *task.start, a->direction, a->travel, a->contacts, no_states)
-          .find("first state"),
-      std::string::npos);
+  EXPECT_NE(check_approach(model, topo, cu, a->direction, a->travel, a->contacts, no_states)
+                .find("first state"),
+            std::string::npos);
 }
 
 // Without any tolerance the boxes have no size (a point and a segment): the
@@ -257,9 +243,7 @@ TEST(Approach, WithoutToleranceTheBoxesArePointsAndTheClaimHolds) {
   std::string why;
   const auto a = best_approach(model, topo, cu, *task.start, task.goal->configuration, &why);
   ASSERT_TRUE(a) << why;
-  EXPECT_EQ(
-      check_approach(model, topo, cu, *task.start, a->direction, a->travel, a->contacts, a->states),
-      "");
+  EXPECT_EQ(check_approach(model, topo, cu, a->direction, a->travel, a->contacts, a->states), "");
   Path p;
   p.x = task.start->x.get_d();
   p.y = task.start->y.get_d();

@@ -178,12 +178,7 @@ void nodes_are_the_maximal_cliques() {
   const int n = w.ops.size();
   std::vector<char> final(static_cast<Index>(n));
   for (int f : w.finals.states) final[static_cast<Index>(f)] = 1;
-  std::vector<std::vector<char>> adj(static_cast<Index>(n),
-                                     std::vector<char>(static_cast<Index>(n)));
-  for (const ConfusablePair& p : w.confusable.pairs)
-    if (p.config && final[static_cast<Index>(p.i)] == 0 && final[static_cast<Index>(p.j)] == 0)
-      adj[static_cast<Index>(p.i)][static_cast<Index>(p.j)] =
-          adj[static_cast<Index>(p.j)][static_cast<Index>(p.i)] = 1;
+  const std::vector<std::vector<char>> adj = confusability_graph(n, w.confusable, w.finals);
   const std::vector<std::vector<int>> nodes = observation_nodes(w.states, w.confusable, w.finals);
   ASSERT_FALSE(nodes.empty());
   std::cout << nodes.size() << " nodes (maximal cliques) over "
