@@ -94,26 +94,32 @@ std::optional<int> certified_sign(const Cone& a, const Cone& b, const Cone& c) {
 // Group A generators on one sub-piece of the upper state (S18); nullopt: every
 // direction (degenerate). `kept` and `made` are indices into the upper
 // state's contacts.
+// `along`: where the kept contacts slide to a vertex on a vertex, the cones
+// their contact points must move along (the along condition), used in place
+// of the made contacts.
 std::optional<std::vector<Vec3>> transition_generators(const OperatorPiece& piece,
                                                        const std::vector<std::size_t>& kept,
                                                        const std::vector<std::size_t>& made,
+                                                       const std::vector<Cone>& along,
                                                        bool approach) {
   for (std::size_t i : kept)
     if (!piece.normals[i]) return std::nullopt;
-  for (std::size_t i : made)
-    if (!piece.normals[i]) return std::nullopt;
+  if (along.empty())
+    for (std::size_t i : made)
+      if (!piece.normals[i]) return std::nullopt;
   auto cone = [&](std::size_t i) -> const Cone& { return *piece.normals[i]; };
   std::vector<Vec3> out;
-  // One new contact h kept apart or approached along T (the formulas of the
+  // P_T t with a component along n_h (a: against it, approached; b: along
+  // it, kept apart), for a cone of directions n_h (the formulas of the
   // header); false when the sign is not certified.
-  auto single = [&](std::size_t h, bool a) {
+  auto single = [&](const Cone& nh, bool a) {
     if (kept.size() == 1) {
       // n_k x (n_k x n_h) = sum_i sum_j l_i l_j g_i x (g_j x n_h): the terms
       // (i, j) and (j, i) share the weight l_i l_j, so their sum generates.
       const std::vector<Vec3>& gk = cone(kept[0]).generators();
       for (std::size_t i = 0; i < gk.size(); ++i)
         for (std::size_t j = i; j < gk.size(); ++j)
-          for (const Vec3& gl : cone(h).generators()) {
+          for (const Vec3& gl : nh.generators()) {
             Vec3 e = cross3(gk[i], cross3(gk[j], gl));
             if (j != i) {
               const Vec3 f = cross3(gk[j], cross3(gk[i], gl));
@@ -124,7 +130,7 @@ std::optional<std::vector<Vec3>> transition_generators(const OperatorPiece& piec
       return true;
     }
     const Cone &k1 = cone(kept[0]), &k2 = cone(kept[1]);
-    const auto s = certified_sign(cone(h), k1, k2);
+    const auto s = certified_sign(nh, k1, k2);
     if (!s) return false;
     if (*s == 0) return true;  // P_T n_h = 0 everywhere: no motion reaches h
     const Rational sign(a ? -*s : *s);
@@ -133,13 +139,20 @@ std::optional<std::vector<Vec3>> transition_generators(const OperatorPiece& piec
     return true;
   };
   if (kept.empty() || kept.size() > 2) return std::nullopt;
+  if (!along.empty()) {
+    // The part's point moves along w (b: away from the vertex, -w; the
+    // caller gives the cone with its sign): P_T t with a component along w.
+    for (const Cone& w : along)
+      if (!single(w, false)) return std::nullopt;
+    return out;
+  }
   if (approach) {
     for (std::size_t h : made)
-      if (!single(h, true)) return std::nullopt;
+      if (!single(cone(h), true)) return std::nullopt;
     return out;
   }
   if (made.size() == 1) {
-    if (!single(made[0], false)) return std::nullopt;
+    if (!single(cone(made[0]), false)) return std::nullopt;
     return out;
   }
   if (made.size() == 2 && kept.size() == 1) {
@@ -297,6 +310,18 @@ std::optional<Transition> OperatorModel::transition(int lower_id, int upper_id,
                                     upper.contacts[i]) != lower.contacts.end();
     (in_lower ? kept : made).push_back(i);
   }
+  // The along condition (STATES.md S18, decision 0024): where the upper
+  // state pins a vertex on a vertex at an end of a kept contact's edge, the
+  // lower state reaches it (case a) only by that contact's point sliding to
+  // the end, and leaves it (b) only by its sliding away; either of the
+  // ending contacts when two do.
+  std::vector<std::pair<int, int>> slides;  // (basic contact, sign toward the pin)
+  for (const VertexPin& pin : vertex_pins(model_, upper.contacts))
+    for (std::size_t i : kept) {
+      const int id = upper.contacts[i];
+      const int sign = along_sign(model_, model_.contacts()[static_cast<std::size_t>(id)], pin);
+      if (sign != 0) slides.emplace_back(id, approach ? sign : -sign);
+    }
   Transition tr;
   tr.to = approach ? upper.state : lower.state;
   tr.approach = approach;
@@ -305,7 +330,15 @@ std::optional<Transition> OperatorModel::transition(int lower_id, int upper_id,
   for (const OperatorPiece& piece : upper.pieces) {
     if (!pieces_meet(lower, piece)) continue;
     met = true;
-    auto g = transition_generators(piece, kept, made, approach);
+    std::vector<Cone> along;
+    bool bounded = true;  // the edges' directions have a bound (as their normals)
+    for (const auto& [id, sign] : slides) {
+      auto w = world_contact_tangent(model_, reaction_, upper.contacts, id, piece.range, sign,
+                                     model_.task().rho);
+      bounded = bounded && w.has_value();
+      if (w) along.push_back(Cone::from_generators(*w));
+    }
+    auto g = bounded ? transition_generators(piece, kept, made, along, approach) : std::nullopt;
     if (!g) {
       tr.whole = tr.degenerate = true;
       break;

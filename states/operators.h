@@ -47,6 +47,13 @@
 //   |K| = 1, |B| = 2: a: the union of the two single-contact sets; b: the
 //     tangents of the two C-edges leaving the vertex, s (g_i x g^h2_l) and
 //     -s (g_i x g^h3_l), s = sign det[n_k, n_h2, n_h3];
+//   the along condition (decision 0024), in place of the made contacts, where
+//     the upper state pins a vertex on a vertex (reaction.h's vertex_pins)
+//     at an end of a kept contact's edge: the lower state reaches it only by
+//     that contact's point sliding to the end, P_T t with a positive
+//     component along W_z(w) (reaction.h's world_contact_tangent, w toward
+//     the pin), and leaves it only by sliding back (-w): the formulas above
+//     with W_z(w) for n_h, case b; the union when two kept contacts end there;
 //   anything else (redundant contacts: the orders are not |K| and |K| + |B|,
 //     or larger sets): every direction (outer), counted as degenerate.
 // t in TS1(E; E') iff some generator e has <t, e> > 0; in TS2 iff

@@ -109,6 +109,45 @@ std::optional<int> pinned_end(const ContactModel& model, const std::vector<int>&
 
 }  // namespace
 
+std::vector<VertexPin> vertex_pins(const ContactModel& model, const std::vector<int>& contacts) {
+  std::vector<VertexPin> out;
+  auto add = [&](const VertexPin& p) {
+    if (std::none_of(out.begin(), out.end(), [&](const VertexPin& q) {
+          return q.object == p.object && q.fixed == p.fixed && q.moving == p.moving;
+        }))
+      out.push_back(p);
+  };
+  for (int id : contacts) {
+    const BasicContact& c = model.contacts()[static_cast<std::size_t>(id)];
+    if (c.type == ContactType::EdgeOnVertex) {
+      if (auto k = pinned_end(model, contacts, c)) add({c.object, c.fixed, *k});
+      continue;
+    }
+    const int m =
+        static_cast<int>(model.task().statics[static_cast<std::size_t>(c.object)].vertices.size());
+    const int next = (c.fixed + 1) % m;
+    if (has_contact(model, contacts, ContactType::VertexOnEdge, c.moving, c.object, next))
+      add({c.object, next, c.moving});
+  }
+  return out;
+}
+
+int along_sign(const ContactModel& model, const BasicContact& c, const VertexPin& pin) {
+  if (c.object != pin.object) return 0;
+  const Task& task = model.task();
+  if (c.type == ContactType::VertexOnEdge) {
+    const int m =
+        static_cast<int>(task.statics[static_cast<std::size_t>(c.object)].vertices.size());
+    if (c.moving != pin.moving) return 0;
+    if (pin.fixed == (c.fixed + 1) % m) return 1;
+    return pin.fixed == c.fixed ? -1 : 0;
+  }
+  const int n = static_cast<int>(task.moving.vertices.size());
+  if (c.fixed != pin.fixed) return 0;
+  if (pin.moving == c.moving) return 1;
+  return pin.moving == (c.moving + 1) % n ? -1 : 0;
+}
+
 std::vector<StatePiece> state_pieces(const Topology& topo, int state) {
   const Sweep& sweep = topo.sweep;
   const PrimaryStates& ps = topo.states;
@@ -271,9 +310,13 @@ void arc_hulls(const std::vector<Point2>& zone, const TurnRange& range, std::vec
   }
 }
 
+// tangent = 0: the reaction directions (normal and friction edges); +1 or -1:
+// the edge's direction (a2 - a1 for type 1, b2 - b1 for type 2) times tangent,
+// turned by the same angles as the normal (mu is then ignored).
 std::optional<ContactZone> contact_zone(const ContactModel& model, const ReactionUncertainty& u,
                                         const std::vector<int>& contacts, int id,
-                                        const TurnRange& range, const Rational& mu, bool world) {
+                                        const TurnRange& range, const Rational& mu, bool world,
+                                        int tangent = 0) {
   const Task& task = model.task();
   const Polygon& part = task.moving.vertices;
   const BasicContact& c = model.contacts()[static_cast<std::size_t>(id)];
@@ -288,9 +331,11 @@ std::optional<ContactZone> contact_zone(const ContactModel& model, const Reactio
     if (!tau) return std::nullopt;
     const Point2& a1 = vertex(obj, c.fixed);
     const Point2& a2 = vertex(obj, c.fixed + 1);
-    const Point2 nu{a2.y - a1.y, a1.x - a2.x};
-    const std::vector<Point2> fixed{turned(plus_minus(nu, -mu), -*tau), nu,
-                                    turned(plus_minus(nu, mu), *tau)};
+    const Point2 nu = tangent == 0 ? Point2{a2.y - a1.y, a1.x - a2.x}
+                                   : Point2{tangent * (a2.x - a1.x), tangent * (a2.y - a1.y)};
+    const Rational m = tangent == 0 ? mu : Rational(0);
+    const std::vector<Point2> fixed{turned(plus_minus(nu, -m), -*tau), nu,
+                                    turned(plus_minus(nu, m), *tau)};
     // The static edge's normal is fixed in the world and turns in the gripper.
     out.directions = world ? fixed : turning_directions(fixed, range);
     zone_points(vertex(part, c.moving), u.tau_g, u.r_v, zone);
@@ -299,9 +344,11 @@ std::optional<ContactZone> contact_zone(const ContactModel& model, const Reactio
     if (!tau) return std::nullopt;
     const Point2& b1 = vertex(part, c.moving);
     const Point2& b2 = vertex(part, c.moving + 1);
-    const Point2 n{b1.y - b2.y, b2.x - b1.x};  // -nu_b
-    const std::vector<Point2> fixed{turned(plus_minus(n, -mu), -*tau), n,
-                                    turned(plus_minus(n, mu), *tau)};
+    const Point2 n = tangent == 0 ? Point2{b1.y - b2.y, b2.x - b1.x}  // -nu_b
+                                  : Point2{tangent * (b2.x - b1.x), tangent * (b2.y - b1.y)};
+    const Rational m = tangent == 0 ? mu : Rational(0);
+    const std::vector<Point2> fixed{turned(plus_minus(n, -m), -*tau), n,
+                                    turned(plus_minus(n, m), *tau)};
     // The moving edge's normal is fixed in the gripper and turns in the world:
     // within 90 degrees, every direction is in the cone of those at the ends.
     out.directions = fixed;
@@ -367,6 +414,17 @@ std::optional<std::vector<Vec3>> world_contact_reaction(const ContactModel& mode
                                                         const TurnRange& range, const Rational& mu,
                                                         const Rational& rho) {
   auto zone = contact_zone(model, u, contacts, id, range, mu, true);
+  if (!zone) return std::nullopt;
+  return zone_generators(*zone, rho);
+}
+
+std::optional<std::vector<Vec3>> world_contact_tangent(const ContactModel& model,
+                                                       const ReactionUncertainty& u,
+                                                       const std::vector<int>& contacts, int id,
+                                                       const TurnRange& range, int sign,
+                                                       const Rational& rho) {
+  if (sign != 1 && sign != -1) throw std::invalid_argument("world_contact_tangent: sign");
+  auto zone = contact_zone(model, u, contacts, id, range, Rational(0), true, sign);
   if (!zone) return std::nullopt;
   return zone_generators(*zone, rho);
 }

@@ -138,6 +138,39 @@ std::optional<std::vector<Vec3>> world_contact_reaction(const ContactModel& mode
                                                         const TurnRange& range, const Rational& mu,
                                                         const Rational& rho);
 
+// A vertex of the moving part on a vertex of a static object, pinned by a
+// contact set: b_moving = a_fixed of `object` wherever every contact of the set
+// occurs. Pinned when the static vertex lies on both moving edges at b_K, or
+// b_K on both static edges at a_J (two consecutive edges of a simple polygon
+// meet only at their common vertex); an edge on an edge (b_K on one static
+// edge, a_J on one moving edge) pins nothing.
+struct VertexPin {
+  int object = -1, fixed = -1, moving = -1;
+};
+std::vector<VertexPin> vertex_pins(const ContactModel& model, const std::vector<int>& contacts);
+
+// Which way the part's contact point must move along contact c's edge to reach
+// the pin: +1 along the edge's direction (type 1: a2 - a1, the pin at a2;
+// type 2: b2 - b1, the pin at b1, so that b1 comes to the static vertex), -1
+// against it (the pin at a1, or at b2), 0 when c's edge does not end at the
+// pin. The sign to give world_contact_tangent.
+int along_sign(const ContactModel& model, const BasicContact& c, const VertexPin& pin);
+
+// The rate of a contact's `along` coordinate (cspace/c_surface.h) under
+// deviation, for the along condition of the operator sets (STATES.md S18, a
+// vertex reaching a vertex): W_z(w), world frame, for z the contact point's
+// zone of world_contact_reaction and w the edge's direction, sign (a2 - a1)
+// for type 1 and sign R(theta) (b2 - b1) for type 2, turned by the normal's
+// angles. <W_z(w), c'> is the speed at which the part's contact point moves
+// along w (for type 2 the part's point at the static vertex; where the contact
+// set pins an end b_K the zone is b_K's). sign = +1 or -1; nullopt where the
+// normal bound does not exist.
+std::optional<std::vector<Vec3>> world_contact_tangent(const ContactModel& model,
+                                                       const ReactionUncertainty& u,
+                                                       const std::vector<int>& contacts, int id,
+                                                       const TurnRange& range, int sign,
+                                                       const Rational& rho);
+
 // The pieces of real orientations where the state can be realized under the
 // deviations of CUr: the cells of the sweep where every contact of the state
 // has a CUr envelope cell (the contact can occur there under deviation), in

@@ -8,8 +8,9 @@
 //    is to stay (the applied force balanced by the real reaction cone), to
 //    lose contact (positive along every real C-surface normal), or to reach or
 //    leave a contiguous contact set (the frictionless damped motion, t
-//    projected on the tangent space of the kept contacts, computed directly)
-//    is in the model's set, in phase 1 and, with a velocity of the ellipsoid
+//    projected on the tangent space of the kept contacts, computed directly;
+//    at a vertex on a vertex, the rate of each kept contact's along
+//    coordinate from its own form, decision 0024) is in the model's set, in phase 1 and, with a velocity of the ellipsoid
 //    in its place, in phase 2. Zero misses.
 #include <CGAL/Gmpq.h>
 #include <CGAL/QP_functions.h>
@@ -298,6 +299,29 @@ Vec3 project(const Vec3& t, const std::vector<Vec3>& kept) {
   return p;
 }
 
+// Contacts of a real configuration whose contact point is at an end of its
+// edge (the along coordinate exactly 0 or the edge's length^2): there a vertex
+// is on a vertex. `toward` is the gradient of along in (x, y, q = rho phi)
+// from the contact's own form (cspace/c_surface.h), signed so that a positive
+// <toward, v> moves the point to that end: the independent reading of the
+// along condition (the model bounds W_z(w) over deviations instead).
+struct EndingContact {
+  Vec3 toward;
+};
+
+std::optional<EndingContact> ending_contact(const BasicContact& c,
+                                            const testing_support::RealDraw& d,
+                                            const Rational& rho) {
+  const Rational cs = d.phi.cos(), sn = d.phi.sin();
+  const Rational value = evaluate(c.along.exact, d.x, d.y, cs, sn);
+  const int end = sgn(value) == 0 ? -1 : (value == c.length2 ? 1 : 0);
+  if (end == 0) return std::nullopt;
+  const Line<Rational> l = at_orientation(c.along.exact, cs, sn);
+  const Rational dq = phi_derivative(c.along.exact, cs, sn).at(d.x, d.y) / rho;
+  const Rational k(end);
+  return EndingContact{{k * l.a, k * l.b, k * dq}};
+}
+
 // A velocity of E(t): V = t + diag(p) w with |w| <= |t| (checked exactly).
 std::optional<Vec3> velocity_of(const Vec3& t, const VelocityUncertainty& p, Sampler& s) {
   const Rational tt = dot3(t, t);
@@ -320,6 +344,7 @@ std::optional<Vec3> command_for(const Vec3& v, const VelocityUncertainty& p, Sam
 
 struct Counts {
   long real_contacts = 0, stay = 0, free = 0, approach = 0, leave = 0, phase2 = 0, misses = 0;
+  long along = 0;  // transitions decided by the along condition (a vertex on a vertex)
 };
 
 class Operators : public ::testing::TestWithParam<Fixture> {};
@@ -420,14 +445,32 @@ TEST_P(Operators, EveryRealOutcomeIsListed) {
           if (kc.size() >= cb.size() ||
               !std::all_of(kc.begin(), kc.end(), [&](int x) { return in(cb, x); }))
             continue;
-          std::vector<Vec3> kept, made;
-          for (std::size_t i = 0; i < cb.size(); ++i)
+          std::vector<Vec3> kept, made, ending;
+          for (std::size_t i = 0; i < cb.size(); ++i) {
             (in(kc, cb[i]) ? kept : made).push_back(rc.normals[i]);
+            if (!in(kc, cb[i])) continue;
+            if (auto e = ending_contact(real.contacts()[static_cast<std::size_t>(cb[i])], *d, rho))
+              ending.push_back(e->toward);
+          }
           const Vec3 pt = project(t, kept);
-          const bool approach = std::any_of(made.begin(), made.end(),
-                                            [&](const Vec3& nh) { return sgn(dot3(pt, nh)) < 0; });
-          const bool leave = std::all_of(made.begin(), made.end(),
-                                         [&](const Vec3& nh) { return sgn(dot3(pt, nh)) > 0; });
+          bool approach = false, leave = false;
+          if (ending.empty()) {
+            approach = std::any_of(made.begin(), made.end(),
+                                   [&](const Vec3& nh) { return sgn(dot3(pt, nh)) < 0; });
+            leave = std::all_of(made.begin(), made.end(),
+                                [&](const Vec3& nh) { return sgn(dot3(pt, nh)) > 0; });
+          } else {
+            // A kept contact at an end of its edge (a vertex on a vertex):
+            // the motion comes from the lower set only if every such point
+            // was inside its edge just before (moving toward its end), and
+            // goes to it only if every one moves back inside. To first
+            // order, strictly (a zero rate decides nothing).
+            approach = std::all_of(ending.begin(), ending.end(),
+                                   [&](const Vec3& w) { return sgn(dot3(pt, w)) > 0; });
+            leave = std::all_of(ending.begin(), ending.end(),
+                                [&](const Vec3& w) { return sgn(dot3(pt, w)) < 0; });
+            ++n.along;
+          }
           auto listed = [&](int from, const std::vector<int>& to_states, const Vec3& dir,
                             Phase phase) {
             for (const Transition& tr : ops.state(from).transitions)
@@ -465,11 +508,13 @@ TEST_P(Operators, EveryRealOutcomeIsListed) {
   std::cout << "[ operators] " << GetParam().name << ": " << built.pieces << " pieces, "
             << built.transitions << " transitions (" << built.degenerate << " degenerate); "
             << n.real_contacts << " real contacts, " << n.stay << " stay, " << n.free << " free, "
-            << n.approach << " approach, " << n.leave << " leave, " << n.phase2
-            << " phase-2 draws, " << n.misses << " misses\n";
+            << n.approach << " approach, " << n.leave << " leave (" << n.along
+            << " pairs at a vertex on a vertex), " << n.phase2 << " phase-2 draws, " << n.misses
+            << " misses\n";
   EXPECT_EQ(n.misses, 0);
   EXPECT_GT(n.real_contacts, 0);
   EXPECT_GT(n.stay, 0);
+  RecordProperty("along", static_cast<int>(n.along));
 }
 
 // Under the sanitizers (ten minutes for a corpus task): the default task only.
