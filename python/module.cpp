@@ -17,14 +17,19 @@
 
 #include "cspace/classify.h"
 #include "cspace/policy.h"
+#include "cspace/slice.h"
 #include "cspace/topology.h"
+#include "io/envelope_output.h"
 #include "io/json_output.h"
 #include "io/plan_output.h"
+#include "io/states_output.h"
 #include "io/task_yaml.h"
 #include "io/topology_output.h"
 #include "planner/plan.h"
 #include "planner/verify.h"
+#include "states/complementary.h"
 #include "states/confusable.h"
+#include "states/contiguity.h"
 #include "states/observation.h"
 #include "states/operators.h"
 
@@ -76,6 +81,52 @@ class PyTask {
     return classification_json(model_, c, o).dump();
   }
   std::string topology_text() { return topology_json(model_, topo()).dump(); }
+  std::string slice_text(const std::string& phi) {
+    return slice_json(model_, compute_slice<ExactPolicy>(model_, orientation(phi))).dump();
+  }
+  // `fineplan uncertainty --no-regions --json`: CU and CUr of every contact.
+  std::string envelopes_text() {
+    const Rational slack = default_envelope_slack(model_.task());
+    const Envelopes cu = envelopes(model_, topo(), Variant::CU, slack);
+    const Envelopes cur = envelopes(model_, topo(), Variant::CUr, slack);
+    return nlohmann::json{{"CU", envelopes_json(model_, cu)}, {"CUr", envelopes_json(model_, cur)}}
+        .dump();
+  }
+  // `fineplan states --json`.
+  std::string states_text() {
+    const auto reactions = nominal_reactions(model_, topo());
+    const ComplementaryStates complementary = complementary_states(states());
+    nlohmann::json j = states_json(model_, topo(), reactions, states(), &complementary);
+    j["confusable"] = confusable_json(confusable());
+    j["contiguity"] = contiguity_json(possible_contiguity(states()));
+    return j.dump();
+  }
+  // `fineplan estimate`: with the complementary states as candidates, in a
+  // StateModel of their own (the planner's keeps the primary states only).
+  std::string estimate_text(const std::string& x, const std::string& y, const std::string& phi,
+                            const std::string& fx, const std::string& fy, const std::string& tau) {
+    const Orientation o = orientation(phi);
+    if (const auto& w = model_.task().orientation_window; w && (o < (*w)[0] || (*w)[1] < o))
+      throw std::invalid_argument("phi: the orientation is outside the task's orientation window");
+    if (!estimator_) {
+      estimator_ = std::make_unique<StateModel>(model_, topo());
+      estimator_->add_complementary(complementary_states(*estimator_));
+    }
+    const Vec3 g{number(fx, "fx"), number(fy, "fy"), number(tau, "tau") / model_.task().rho};
+    const StateModel::Estimate e = estimator_->estimate(number(x, "x"), number(y, "y"), o, g);
+    nlohmann::json candidates = nlohmann::json::array();
+    for (int id : e.candidates) {
+      const ObservableState& s = estimator_->state(id);
+      candidates.push_back({{"state", id},
+                            {"contacts", contacts_json(model_, s.contacts)},
+                            {"kind", s.complementary ? "complementary" : "primary"}});
+    }
+    return nlohmann::json{{"significant", e.significant},
+                          {"candidates", std::move(candidates)},
+                          {"free_possible", e.free_possible},
+                          {"orientation", orientation_json(o)}}
+        .dump();
+  }
   std::string outcomes_text(const std::string& x, const std::string& y, const std::string& phi,
                             const std::string& tx, const std::string& ty, const std::string& tq) {
     const ConfigurationLocation loc =
@@ -118,6 +169,7 @@ class PyTask {
   std::unique_ptr<StateModel> states_;
   std::unique_ptr<OperatorModel> ops_;
   std::unique_ptr<Confusable> confusable_;
+  std::unique_ptr<StateModel> estimator_;
   std::string last_table_;
 };
 
@@ -157,6 +209,11 @@ PYBIND11_MODULE(_fineplan, m) {
           "The embedded default task (examples/block_corner.yaml).")
       .def("classify_json", &PyTask::classify_json, py::arg("x"), py::arg("y"), py::arg("phi"))
       .def("topology_json", &PyTask::topology_text)
+      .def("slice_json", &PyTask::slice_text, py::arg("phi"))
+      .def("envelopes_json", &PyTask::envelopes_text)
+      .def("states_json", &PyTask::states_text)
+      .def("estimate_json", &PyTask::estimate_text, py::arg("x"), py::arg("y"), py::arg("phi"),
+           py::arg("fx"), py::arg("fy"), py::arg("tau"))
       .def("outcomes_json", &PyTask::outcomes_text, py::arg("x"), py::arg("y"), py::arg("phi"),
            py::arg("tx"), py::arg("ty"), py::arg("tq"))
       .def("plan_json", &PyTask::plan_text, py::arg("depth") = 3, py::arg("max_repeats") = 3)

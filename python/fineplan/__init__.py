@@ -16,6 +16,11 @@ number (a text "P/Q" or "P") turned into a fractions.Fraction; decimals (the
 "deg" of an orientation, the "*_decimal" fields) stay texts. A refused task
 raises TaskError (a ValueError) with the command line's message: file, line,
 column, what to change.
+
+A Task keeps what it has computed, the algebraic orientations' isolating
+intervals among it. The envelopes' rational cell ends come from those
+intervals, so after other queries (plan(), say) they may be other, equally
+certified, rationals than a fresh Task or the command line gives.
 """
 
 import json
@@ -91,6 +96,27 @@ class Task:
     def topology(self):
         """The certified contact space over the orientation window, as `fineplan cspace` (states, G-Nom)."""
         return exact(json.loads(self._core.topology_json()))
+
+    def slice(self, phi):
+        """The contact space at one orientation, as `fineplan slice`: its vertices and edges
+        with their contact sets, coordinates exact (phi rational in t: "t=P/Q", or degrees)."""
+        return exact(json.loads(self._core.slice_json(_text(phi))))
+
+    def envelopes(self):
+        """Every contact's envelopes CU and CUr (thesis 4.3), as `fineplan uncertainty
+        --no-regions`: {"CU": ..., "CUr": ...}."""
+        return exact(json.loads(self._core.envelopes_json()))
+
+    def states(self):
+        """The states of the task (chapter 5), as `fineplan states`: contact sets, pieces,
+        reaction cones, complementary states, confusable and contiguous pairs."""
+        return exact(json.loads(self._core.states_json()))
+
+    def estimate(self, x, y, phi, force):
+        """The states in which the observed configuration (x, y, phi) and the sensed force
+        (fx, fy, tau) in the gripper frame can occur, as `fineplan estimate`."""
+        fx, fy, tau = (_text(c) for c in force)
+        return exact(json.loads(self._core.estimate_json(_text(x), _text(y), _text(phi), fx, fy, tau)))
 
     def outcomes(self, x, y, phi, t):
         """The possible phase-2 outcomes of the commanded direction t = (tx, ty, tq) at a contact configuration."""

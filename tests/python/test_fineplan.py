@@ -89,3 +89,45 @@ def test_plan_and_verify_agree_with_the_command_line(task, tmp_path):
     assert mine == json.loads(text)
     assert mine["valid"] == (status == 0)
     assert task.verify(str(path)) == mine
+
+
+def test_slice_agrees_with_the_command_line(task):
+    mine = task.slice("t=-1/7")
+    status, text = cli("slice", "default", "t=-1/7")
+    assert status == 0
+    assert mine == fineplan.exact(json.loads(text))
+    assert mine["edges"] and all(isinstance(e["from"][0], Fraction) for e in mine["edges"])
+
+
+# A fresh task for envelopes and states: their rational bounds depend on how far
+# the algebraic orientations were refined before (by plan(), say), so the same
+# Task gives other (equally certified) bounds later in a session.
+def test_envelopes_agree_with_the_command_line(tmp_path):
+    mine = fineplan.default_task().envelopes()
+    path = tmp_path / "uncertainty.json"
+    status, _ = cli("uncertainty", "default", "--no-regions", "--json", str(path))
+    assert status == 0
+    assert mine == fineplan.exact(json.loads(path.read_text()))
+    assert set(mine) == {"CU", "CUr"}
+
+
+def test_states_agree_with_the_command_line(tmp_path):
+    mine = fineplan.default_task().states()
+    path = tmp_path / "states.json"
+    status, _ = cli("states", "default", "--json", str(path))
+    assert status == 0
+    assert mine == fineplan.exact(json.loads(path.read_text()))
+    assert len([s for s in mine["states"] if s["kind"] == "primary"]) == 64
+
+
+def test_estimate_agrees_with_the_command_line(task):
+    for x, y, phi, force in [(50, 25, 0, (0, 10, 0)), ("50.1", "25", "0.2", (-3, 8, 40)),
+                             (120, 80, 0, (0, 0, 0))]:
+        mine = task.estimate(x, y, phi, force)
+        status, text = cli("estimate", "default", str(x), str(y), str(phi), *map(str, force))
+        assert status == 0
+        assert mine == fineplan.exact(json.loads(text))
+    goal = task.estimate(50, 25, 0, (0, 10, 0))
+    assert 27 in [c["state"] for c in goal["candidates"]]
+    with pytest.raises(ValueError):
+        task.estimate(50, 25, 90, (0, 0, 0))  # outside the window [-60, 60]
