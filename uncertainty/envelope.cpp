@@ -261,7 +261,24 @@ std::optional<Rational> tan_half_up(const Rational& x, const Rational& slack) {
 Turn outer_turn(const OrientationValue& v, bool lower, bool minus_infinity) {
   if (minus_infinity || v.infinite) return Turn{Rational(1), Rational(0)};
   if (auto q = v.t.rational_value()) return Turn::from_t(*q);
-  auto [lo, hi] = v.t.bounds(Rational(1, Integer("1000000000000000000000000")));
+  // The neighbour of t on the grid of 10^-24, decided exactly: the isolating
+  // interval refined until no grid point lies in it (t is irrational). The
+  // same rational whatever refinement earlier queries made, so outputs do not
+  // depend on what was computed before (python/: one Task for many queries).
+  static const Integer grid("1000000000000000000000000");
+  Rational width(1, grid);
+  for (int round = 0; round < 16; ++round) {
+    const auto [lo, hi] = v.t.bounds(width);
+    Integer a, b;
+    const Rational l = lo * grid, h = hi * grid;
+    mpz_fdiv_q(a.get_mpz_t(), l.get_num_mpz_t(), l.get_den_mpz_t());
+    mpz_fdiv_q(b.get_mpz_t(), h.get_num_mpz_t(), h.get_den_mpz_t());
+    if (a == b && Rational(a) != l) return Turn::from_t(Rational(lower ? a : a + 1, grid));
+    width /= Rational(Integer(1) << 32);
+  }
+  // A root so close to a grid point (or on one, undetected rational): the
+  // interval's own end.
+  auto [lo, hi] = v.t.bounds(width);
   return Turn::from_t(lower ? lo : hi);
 }
 

@@ -17,10 +17,8 @@ number (a text "P/Q" or "P") turned into a fractions.Fraction; decimals (the
 raises TaskError (a ValueError) with the command line's message: file, line,
 column, what to change.
 
-A Task keeps what it has computed, the algebraic orientations' isolating
-intervals among it. The envelopes' rational cell ends come from those
-intervals, so after other queries (plan(), say) they may be other, equally
-certified, rationals than a fresh Task or the command line gives.
+A Task keeps what it has computed; its answers do not depend on the order of
+the queries.
 """
 
 import json

@@ -99,11 +99,10 @@ def test_slice_agrees_with_the_command_line(task):
     assert mine["edges"] and all(isinstance(e["from"][0], Fraction) for e in mine["edges"])
 
 
-# A fresh task for envelopes and states: their rational bounds depend on how far
-# the algebraic orientations were refined before (by plan(), say), so the same
-# Task gives other (equally certified) bounds later in a session.
-def test_envelopes_agree_with_the_command_line(tmp_path):
-    mine = fineplan.default_task().envelopes()
+# The shared task has planned before (test_plan_and_verify...), which refines
+# its algebraic orientations: the answers must not depend on that.
+def test_envelopes_agree_with_the_command_line(task, tmp_path):
+    mine = task.envelopes()
     path = tmp_path / "uncertainty.json"
     status, _ = cli("uncertainty", "default", "--no-regions", "--json", str(path))
     assert status == 0
@@ -111,8 +110,8 @@ def test_envelopes_agree_with_the_command_line(tmp_path):
     assert set(mine) == {"CU", "CUr"}
 
 
-def test_states_agree_with_the_command_line(tmp_path):
-    mine = fineplan.default_task().states()
+def test_states_agree_with_the_command_line(task, tmp_path):
+    mine = task.states()
     path = tmp_path / "states.json"
     status, _ = cli("states", "default", "--json", str(path))
     assert status == 0
