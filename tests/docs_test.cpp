@@ -1,3 +1,6 @@
+// docs/commands.md against the command line: its synopsis holds every
+// subcommand of `fineplan --help` and no other, each with exactly the options
+// of `fineplan COMMAND --help`, and the page describes each command.
 // docs/task-file.md against the parser (io/task_yaml.h):
 //  - every key of its table is accepted, and every key the parser accepts is
 //    in the table: the accepted keys are read from the parser's own refusal of
@@ -9,8 +12,11 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
+#include <cstdio>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -22,8 +28,8 @@
 namespace fineplan {
 namespace {
 
-std::string read_doc() {
-  const std::string path = testing_support::source_dir() + "/docs/task-file.md";
+std::string read_doc(const std::string& name = "task-file.md") {
+  const std::string path = testing_support::source_dir() + "/docs/" + name;
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read " + path);
   std::stringstream ss;
@@ -153,6 +159,86 @@ TEST(TaskFileDoc, TheExampleIsTheDefaultTask) {
   doc["uncertainty"].remove("static_measurement");
   const YAML::Node embedded = YAML::Load(default_task_text());
   EXPECT_EQ(YAML::Dump(doc), YAML::Dump(embedded));
+}
+
+// The standard output of `fineplan ARGS` (the release build beside the tests).
+std::string help_of(const std::string& args) {
+  const std::string cmd = FINEPLAN_BINARY_DIR + "/apps/fineplan " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) throw std::runtime_error("cannot run " + cmd);
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
+  pclose(pipe);
+  return out;
+}
+
+// The words of a line that start with "--".
+std::set<std::string> options_in(const std::string& text) {
+  std::set<std::string> out;
+  std::istringstream in(text);
+  for (std::string w; in >> w;) {
+    const std::size_t at = w.find("--");
+    if (at == std::string::npos) continue;
+    std::string name = w.substr(at);
+    while (!name.empty() && !(std::isalnum(static_cast<unsigned char>(name.back())) != 0))
+      name.pop_back();
+    const std::size_t cut = name.find_first_of("=[],");
+    out.insert(name.substr(0, cut));
+  }
+  return out;
+}
+
+TEST(CommandsDoc, TheSynopsisListsEverySubcommandWithItsOptions) {
+  const std::string doc = read_doc("commands.md");
+  const std::size_t from = doc.find("## Synopsis");
+  ASSERT_NE(from, std::string::npos);
+  const std::size_t open = doc.find("```sh\n", from);
+  const std::size_t close = doc.find("```", open + 6);
+  std::map<std::string, std::set<std::string>> documented;
+  std::istringstream lines(doc.substr(open + 6, close - open - 6));
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::string prog, name;
+    words >> prog >> name;
+    if (prog != "fineplan") continue;
+    documented[name] = options_in(line);
+  }
+  // The subcommands: the lines under "Subcommands:" of `fineplan --help`.
+  const std::string top = help_of("--help");
+  const std::size_t sub = top.find("Subcommands:");
+  ASSERT_NE(sub, std::string::npos) << top;
+  std::set<std::string> commands;
+  std::istringstream in(top.substr(sub));
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string name;
+    if (words >> name) commands.insert(name);
+  }
+  ASSERT_GT(commands.size(), 10U);
+  for (const std::string& c : commands) {
+    ASSERT_TRUE(documented.count(c)) << "fineplan " << c << " is not in docs/commands.md";
+    std::set<std::string> real;
+    const std::string help = help_of(c + " --help");
+    const std::size_t opts = help.find("Options:");
+    ASSERT_NE(opts, std::string::npos) << help;
+    std::istringstream ol(help.substr(opts));
+    for (std::string l; std::getline(ol, l);) {
+      // An option's line starts with its names: "  -h,--help", "  --json TEXT".
+      std::istringstream w(l);
+      std::string first;
+      if (!(w >> first) || first.find("--") == std::string::npos) continue;
+      for (const std::string& o : options_in(first))
+        if (o != "--help") real.insert(o);
+    }
+    EXPECT_EQ(documented[c], real) << "the options of fineplan " << c;
+    EXPECT_NE(doc.find("`" + c + "`"), std::string::npos)
+        << "docs/commands.md does not describe `" << c << "`";
+  }
+  for (const auto& [c, options] : documented)
+    EXPECT_TRUE(commands.count(c)) << "docs/commands.md lists fineplan " << c << ", which is none";
 }
 
 }  // namespace
