@@ -16,3 +16,12 @@ target_link_libraries(fineplan_python PRIVATE fineplan::io)
 target_compile_options(fineplan_python PRIVATE -Wall -Wextra)
 # The pure-Python part of the package, copied next to the module.
 configure_file(fineplan/__init__.py ${PROJECT_BINARY_DIR}/python/fineplan/__init__.py COPYONLY)
+# `cmake --install`: the package under the prefix, where Debian's python3
+# finds it for the default prefix /usr/local
+# (/usr/local/lib/python3.11/dist-packages); FINEPLAN_PYTHON_INSTALL_DIR
+# (relative to the prefix) places it elsewhere.
+set(FINEPLAN_PYTHON_INSTALL_DIR
+    "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+    CACHE STRING "where cmake --install puts the Python package fineplan (relative to the prefix)")
+install(TARGETS fineplan_python LIBRARY DESTINATION ${FINEPLAN_PYTHON_INSTALL_DIR}/fineplan)
+install(FILES fineplan/__init__.py DESTINATION ${FINEPLAN_PYTHON_INSTALL_DIR}/fineplan)

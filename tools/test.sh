@@ -46,6 +46,12 @@ cmake_package() {
     -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build build/consumer -j"$(nproc)"
   build/consumer/consumer
+  # The installed Python package, imported from the prefix alone.
+  local init
+  init=$(find build/install -path '*/fineplan/__init__.py' | head -n 1)
+  [ -n "$init" ] || { echo "cmake --install put no Python package"; return 1; }
+  (cd /tmp && PYTHONPATH="$OLDPWD/$(dirname "$(dirname "$init")")" /usr/bin/python3 -c \
+    'import fineplan; t = fineplan.default_task(); assert t.classify(50, 25, 0)["order"] == 3; print("python package:", fineplan.__file__)')
 }
 stage "cmake package" cmake_package
 # The Python bindings against the command line (tests/python), with Debian's

@@ -12,8 +12,10 @@ A session::
 Numbers go in as ints, fractions.Fraction or texts in the task file's syntax
 ("12.5", "-7/3"); orientations as degrees (the same) or "t=P/Q" (tan(phi/2)).
 They come out as in the command line's JSON (INTERFACE §4), with every exact
-number (a text "P/Q" or "P") turned into a fractions.Fraction; decimals (the
-"deg" of an orientation, the "*_decimal" fields) stay texts. A refused task
+number (a text "P/Q" or "P") turned into a fractions.Fraction and every
+algebraic orientation into an Algebraic (its polynomial and isolating
+interval); decimals (the "deg" of an orientation, the "*_decimal" fields) stay
+texts. A refused task
 raises TaskError (a ValueError) with the command line's message: file, line,
 column, what to change.
 
@@ -28,7 +30,7 @@ from fractions import Fraction
 from ._fineplan import Task as _Task
 from ._fineplan import TaskError
 
-__all__ = ["Task", "TaskError", "load", "parse", "default_task", "exact"]
+__all__ = ["Algebraic", "Task", "TaskError", "load", "parse", "default_task", "exact"]
 
 _EXACT = re.compile(r"^-?[0-9]+(/[0-9]+)?$")
 
@@ -37,8 +39,35 @@ def _decimal_key(key):
     return key == "deg" or key.endswith("_decimal") or key.endswith("_deg")
 
 
+class Algebraic:
+    """An irrational orientation's t = tan(phi/2) (INTERFACE §3): the only root of the
+    integer polynomial sum poly[i] t^i in the open interval (lo, hi)."""
+
+    __slots__ = ("poly", "interval")
+
+    def __init__(self, poly, interval):
+        self.poly = tuple(int(c) for c in poly)
+        lo, hi = interval
+        self.interval = (Fraction(lo), Fraction(hi))
+
+    def value_at(self, t):
+        """The polynomial at a Fraction t, exactly."""
+        return sum(Fraction(c) * t**i for i, c in enumerate(self.poly))
+
+    def __eq__(self, other):
+        return isinstance(other, Algebraic) and (self.poly, self.interval) == (other.poly, other.interval)
+
+    def __hash__(self):
+        return hash((self.poly, self.interval))
+
+    def __repr__(self):
+        lo, hi = self.interval
+        return f"Algebraic(poly={list(self.poly)}, interval=({lo}, {hi}))"
+
+
 def exact(value):
-    """Turns every exact number of a JSON value ("P/Q" or "P") into a Fraction.
+    """Turns every exact number of a JSON value ("P/Q" or "P") into a Fraction, and
+    every algebraic number ({"poly": [...], "interval": [lo, hi]}) into an Algebraic.
 
     Decimals stay texts: the values of the keys "deg", "*_deg" and "*_decimal",
     and every text with a decimal point."""
@@ -47,6 +76,8 @@ def exact(value):
     if isinstance(value, list):
         return [exact(v) for v in value]
     if isinstance(value, dict):
+        if set(value) == {"poly", "interval"}:
+            return Algebraic(exact(value["poly"]), exact(value["interval"]))
         return {k: (v if _decimal_key(k) else exact(v)) for k, v in value.items()}
     return value
 
@@ -74,6 +105,8 @@ def _plain(value):
     """Fractions back to the JSON's texts (a plan dict read by this package)."""
     if isinstance(value, Fraction):
         return str(value.numerator) if value.denominator == 1 else f"{value.numerator}/{value.denominator}"
+    if isinstance(value, Algebraic):
+        return {"poly": [str(c) for c in value.poly], "interval": [_plain(v) for v in value.interval]}
     if isinstance(value, list):
         return [_plain(v) for v in value]
     if isinstance(value, dict):

@@ -130,3 +130,20 @@ def test_estimate_agrees_with_the_command_line(task):
     assert 27 in [c["state"] for c in goal["candidates"]]
     with pytest.raises(ValueError):
         task.estimate(50, 25, 90, (0, 0, 0))  # outside the window [-60, 60]
+
+
+def test_algebraic_orientations_are_a_polynomial_and_an_interval(task):
+    events = [e for e in task.topology()["critical_orientations"]
+              if isinstance(e["t"], fineplan.Algebraic)]
+    assert events, "the default task has irrational critical orientations"
+    for e in events:
+        t = e["t"]
+        lo, hi = t.interval
+        assert lo < hi
+        # an odd number of roots in (lo, hi): the ends' values differ in sign
+        assert t.value_at(lo) * t.value_at(hi) < 0
+        assert isinstance(e["deg"], str)
+    # tan(-45/2 deg) = 1 - sqrt(2), a root of t^2 - 2t - 1
+    assert fineplan.Algebraic([-1, -2, 1], ["-3/5", "-3/10"]) in [e["t"] for e in events]
+    back = fineplan._plain(events[0]["t"])
+    assert back["poly"] == [str(c) for c in events[0]["t"].poly]
