@@ -96,6 +96,28 @@ void approach_bench(benchmark::State& st, const Task& task) {
   }
 }
 
+// Every state's triangle labels at `depth` (the planner's DG-Nom), exact
+// (triangle_outcomes) or in the float build (triangle_outcomes_float), on one
+// operator model built (and warmed, float copies included) before timing.
+void labels_bench(benchmark::State& st, const Task& task, int depth, bool float_labels) {
+  const ContactModel model{task};
+  const Topology topo = topology(model);
+  const StateModel states{model, topo};
+  const OperatorModel ops{model, topo, states.cur()};
+  const auto tris = sphere_triangles(depth);
+  for (int s = 0; s < ops.size(); ++s) (void)ops.triangle_outcomes_float(s, tris.front());
+  for (auto _ : st) {
+    long states_listed = 0;
+    for (int s = 0; s < ops.size(); ++s)
+      for (const auto& tri : tris)
+        states_listed += static_cast<long>(
+            (float_labels ? ops.triangle_outcomes_float(s, tri) : triangle_outcomes(ops, s, tri))
+                .states.size());
+    benchmark::DoNotOptimize(states_listed);
+  }
+  st.counters["labels"] = static_cast<double>(ops.size()) * static_cast<double>(tris.size());
+}
+
 }  // namespace
 }  // namespace fineplan
 
@@ -114,6 +136,17 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("approach/" + f.name).c_str(), [&f](benchmark::State& st) {
       approach_bench(st, f.task);
     })->Unit(benchmark::kMillisecond);
+  }
+  for (bool fl : {false, true}) {
+    const Fixture* f = nullptr;
+    for (const Fixture& g : all)
+      if (g.name == "block_corner") f = &g;
+    if (f == nullptr) break;
+    benchmark::RegisterBenchmark(
+        (std::string("labels/block_corner/3/") + (fl ? "float" : "exact")).c_str(),
+        [f, fl](benchmark::State& st) { labels_bench(st, f->task, 3, fl); })
+        ->Iterations(1)
+        ->Unit(benchmark::kSecond);
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

@@ -135,6 +135,7 @@ nlohmann::json plan_json(const ContactModel& model, const Topology& topo, const 
   out["format"] = "fineplan-plan 1";
   out["task"] = task.file;
   out["complete"] = plan.complete();
+  if (plan.float_labels) out["arithmetic"] = "float";  // the labels of fineplan-float
   out["depth"] = plan.depth;
   out["max_repeats"] = plan.max_repeats;
   out["frame"] = "world";
@@ -285,6 +286,9 @@ PlanClaims plan_claims(const nlohmann::json& j) {
 
 std::string plan_table(const ContactModel& model, const TaskPlan& plan) {
   std::ostringstream out;
+  if (plan.float_labels)
+    out << "float build: the directions' outcome labels were decided in double and are not "
+           "certified; fineplan verify re-checks them exactly\n";
   out << "goal: " << contact_names(model, plan.finals.goal_contacts) << "; final states "
       << states_text(plan.finals.states) << "\n";
   if (plan.approach) {

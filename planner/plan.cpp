@@ -128,6 +128,7 @@ TaskPlan plan_task(const StateModel& states, const OperatorModel& ops, const Con
   plan.finals = final_states(states.model(), states.topology());
   plan.depth = options.depth;
   plan.max_repeats = options.max_repeats;
+  plan.float_labels = options.float_labels;
   plan.sphere = sphere_triangles(options.depth);
   const int n = ops.size();
   const Index ntri = plan.sphere.size();
@@ -138,7 +139,8 @@ TaskPlan plan_task(const StateModel& states, const OperatorModel& ops, const Con
     if (progress) progress(s, n);
     label[at(s)].reserve(ntri);
     for (const auto& tri : plan.sphere) {
-      label[at(s)].push_back(triangle_outcomes(ops, s, tri));
+      label[at(s)].push_back(options.float_labels ? ops.triangle_outcomes_float(s, tri)
+                                                  : triangle_outcomes(ops, s, tri));
       merge_into(plan.dgnom[at(s)], label[at(s)].back());
     }
   }

@@ -54,6 +54,10 @@ struct PlanOptions {
   int depth = 3;           // each octant of the sphere cut into 4^depth triangles
   int max_repeats = 3;     // the supervisor's bound on each soft circuit
   bool universal = false;  // every non-final state initial, even with an approach
+  // The triangle labels of the float build (OperatorModel::
+  // triangle_outcomes_float; `fineplan-float plan`): not certified; the
+  // margins, the approach and the search stay exact.
+  bool float_labels = false;
 };
 
 struct PlanNode {
@@ -89,6 +93,7 @@ struct PlanCircuit {
 struct TaskPlan {
   FinalStates finals;
   int depth = 0, max_repeats = 0;
+  bool float_labels = false;  // PlanOptions::float_labels: the labels are not certified
   std::vector<std::array<Vec3, 3>> sphere;    // the triangles (shared by every state)
   std::optional<Approach> approach;           // the certified approach, if any
   std::string approach_note;                  // why there is none (a universal plan then)

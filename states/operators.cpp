@@ -545,6 +545,49 @@ Outcomes OperatorModel::outcomes_float(int id, const Vec3& t, Phase phase) const
 
 namespace {
 
+// The three-vertex tests of triangle_outcomes (below) in double.
+bool cone_out_d(const FloatCone& c, const std::array<D3, 3>& tri, const D3& p2) {
+  return std::all_of(c.generators.begin(), c.generators.end(), [&](const D3& e) {
+    return std::all_of(tri.begin(), tri.end(), [&](const D3& v) {
+      return dot_d(v, e) + std::sqrt(dot_d(v, v)) * p_norm_d(p2, e) <= 0;
+    });
+  });
+}
+
+bool balance_out_d(const FloatCone& k, const std::array<D3, 3>& tri, const D3& p2) {
+  if (k.whole) return false;
+  return std::any_of(k.normals.begin(), k.normals.end(), [&](const D3& a) {
+    return std::all_of(tri.begin(), tri.end(), [&](const D3& v) {
+      return dot_d(a, v) - std::sqrt(dot_d(v, v)) * p_norm_d(p2, a) > 0;
+    });
+  });
+}
+
+}  // namespace
+
+Outcomes OperatorModel::triangle_outcomes_float(int id, const std::array<Vec3, 3>& tri) const {
+  const FloatState& fs = float_state(id);
+  const std::array<D3, 3> td{to_d(tri[0]), to_d(tri[1]), to_d(tri[2])};
+  const double px = velocity_.p_x.get_d(), py = velocity_.p_y.get_d(), pq = velocity_.p_q.get_d();
+  const D3 p2{px * px, py * py, pq * pq};
+  Outcomes possible;
+  possible.self =
+      !std::all_of(fs.pieces.begin(), fs.pieces.end(),
+                   [&](const FloatState::Piece& pc) { return balance_out_d(pc.reaction, td, p2); });
+  possible.free =
+      !std::all_of(fs.pieces.begin(), fs.pieces.end(), [&](const FloatState::Piece& pc) {
+        return std::any_of(pc.normals.begin(), pc.normals.end(),
+                           [&](const auto& n) { return n && cone_out_d(*n, td, p2); });
+      });
+  for (const FloatState::Move& m : fs.moves)
+    if ((m.whole || !cone_out_d(m.generators, td, p2)) &&
+        (possible.states.empty() || possible.states.back() != m.to))
+      possible.states.push_back(m.to);
+  return possible;
+}
+
+namespace {
+
 // f(v) = <v, e> + |v| |P e| <= 0 (phase 2 of groups A and C cannot use e at v).
 bool never_along(const Vec3& v, const Vec3& e, const VelocityUncertainty& p) {
   return sign_plus_sqrt(dot3(v, e), Rational(1), dot3(v, v) * p_norm2(p, e)) <= 0;

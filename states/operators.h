@@ -143,6 +143,11 @@ class OperatorModel {
   // candidates, the phase-2 terms with std::sqrt). For the benchmarks and
   // the count of its disagreements (tests/operators_test) only.
   Outcomes outcomes_float(int id, const Vec3& t, Phase phase) const;
+  // triangle_outcomes' float build: the same sets and the same three-vertex
+  // tests, in double with no tolerance (the triangle's vertices rounded once).
+  // For `fineplan-float plan` and the count of its disagreements only: a
+  // label it gives is not certified.
+  Outcomes triangle_outcomes_float(int id, const std::array<Vec3, 3>& tri) const;
 
   OperatorModel(const OperatorModel&) = delete;
   OperatorModel& operator=(const OperatorModel&) = delete;

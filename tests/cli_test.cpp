@@ -542,6 +542,20 @@ TEST(Cli, PlanAndVerifyOnTheDefaultTask) {
   EXPECT_FALSE(j["approach"]["first_states"].empty());
   EXPECT_EQ(j["dgnom"].size(), 64U);
   EXPECT_TRUE(fs::exists(dot));
+  // The float build plans with labels decided in double, says so, and finds
+  // the same approach; exact verify reads its file like any other.
+  const std::string fjson = (d / "plan_float.json").string();
+  Outcome fr = run("fineplan-float", "plan default --depth 1 --json " + fjson);
+  EXPECT_EQ(fr.status, 3) << fr.out;
+  EXPECT_NE(fr.out.find("float build"), std::string::npos) << fr.out;
+  std::ifstream fin(fjson);
+  const auto fj = nlohmann::json::parse(fin);
+  EXPECT_EQ(fj["arithmetic"], "float");
+  EXPECT_FALSE(j.contains("arithmetic"));
+  EXPECT_EQ(fj["approach"], j["approach"]);
+  EXPECT_EQ(fj["complete"], j["complete"]);
+  Outcome fv = run("fineplan", "verify default " + fjson, "2>/dev/null");
+  EXPECT_EQ(fv.status, 3) << fv.out;
   // verify: the incomplete plan is invalid (exit 3) with its first false
   // claim; a file that is not JSON is bad input (exit 2).
   Outcome v = run("fineplan", "verify default " + json, "2>/dev/null");

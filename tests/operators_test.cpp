@@ -10,8 +10,8 @@
 //    leave a contiguous contact set (the frictionless damped motion, t
 //    projected on the tangent space of the kept contacts, computed directly;
 //    at a vertex on a vertex, the rate of each kept contact's along
-//    coordinate from its own form, decision 0024) is in the model's set, in phase 1 and, with a velocity of the ellipsoid
-//    in its place, in phase 2. Zero misses.
+//    coordinate from its own form, decision 0024) is in the model's set, in phase 1 and, with a
+//    velocity of the ellipsoid in its place, in phase 2. Zero misses.
 #include <CGAL/Gmpq.h>
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
@@ -256,6 +256,43 @@ TEST(FloatBuild, OutcomesAgreeWithTheExactOnesOrAreCounted) {
   RecordProperty("phase2_wrong", static_cast<int>(wrong[1][0] + wrong[1][1]));
   RecordProperty("sphere_wrong", static_cast<int>(wrong[0][1] + wrong[1][1]));
   EXPECT_GT(queries, 500);
+}
+
+TEST(FloatBuild, TriangleLabelsAgreeWithTheExactOnesOrAreCounted) {
+  // OperatorModel::triangle_outcomes_float (the labels of `fineplan-float
+  // plan`) against triangle_outcomes on every state of the default task, on
+  // the triangles of depth 2 (1 under the sanitizers). Disagreements are
+  // counted, split into the float label missing an exact outcome (unsound)
+  // and holding one more (loose). The sets are the same and only the
+  // three-vertex tests run in double, so they are rare: a vertex on a facet
+  // of a cone, or a square root at a tie.
+  const DefaultTask& d = default_task();
+  const OperatorModel& ops = d.ops;
+#ifdef FINEPLAN_SANITIZED
+  const int depth = 1;
+#else
+  const int depth = 2;
+#endif
+  const auto tris = sphere_triangles(depth);
+  long labels = 0, missing = 0, extra = 0;
+  auto has = [](const Outcomes& o, const Outcomes& in) {
+    return (!o.self || in.self) && (!o.free || in.free) &&
+           std::includes(in.states.begin(), in.states.end(), o.states.begin(), o.states.end());
+  };
+  for (int s = 0; s < ops.size(); ++s)
+    for (const auto& tri : tris) {
+      const Outcomes e = triangle_outcomes(ops, s, tri), f = ops.triangle_outcomes_float(s, tri);
+      ++labels;
+      if (!has(e, f)) ++missing;
+      if (!has(f, e)) ++extra;
+    }
+  std::cout << "[ float    ] triangle labels of " << ops.size() << " states at depth " << depth
+            << ": " << labels << " labels; the float build misses an exact outcome in " << missing
+            << " and adds one in " << extra << "\n";
+  RecordProperty("labels", static_cast<int>(labels));
+  RecordProperty("missing", static_cast<int>(missing));
+  RecordProperty("extra", static_cast<int>(extra));
+  EXPECT_EQ(labels, static_cast<long>(ops.size()) * static_cast<long>(tris.size()));
 }
 
 // ---------------------------------------------------------------------------

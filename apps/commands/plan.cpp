@@ -28,7 +28,9 @@ class Plan final : public Command {
   const char* help() const override {
     return "the complete contingent plan of the task, with its certificate (chapter 6)";
   }
-  bool exact_only() const override { return true; }
+  // fineplan-float plans with the float build's triangle labels
+  // (OperatorModel::triangle_outcomes_float) and says so: "arithmetic": "float".
+  bool exact_only() const override { return false; }
   void declare(CLI::App& sub) override {
     task_.declare(sub);
     sub.add_option("--json", json_, "write the plan file here instead of standard output");
@@ -63,8 +65,10 @@ class Plan final : public Command {
     const Confusable confusable = confusable_states(states);
     set_activity("labelling the directions of every state of " + task_.path);
     Progress bar("fineplan plan: directions");
+    PlanOptions options = options_;
+    options.float_labels = !Policy::exact;
     const TaskPlan plan = plan_task(
-        states, engine.operators(), confusable, options_,
+        states, engine.operators(), confusable, options,
         [&](int d, int t) { bar(static_cast<std::size_t>(d), static_cast<std::size_t>(t)); });
     const std::string json = plan_json(model, engine.topology(), plan).dump(1) + "\n";
     if (!json_.empty()) out.put(json_, json);
