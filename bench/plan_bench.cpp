@@ -17,6 +17,7 @@
 // float ratio (the float builds of its queries are in fineplan_states_bench).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <optional>
@@ -137,11 +138,11 @@ int main(int argc, char** argv) {
       approach_bench(st, f.task);
     })->Unit(benchmark::kMillisecond);
   }
+  const auto corner = std::find_if(all.begin(), all.end(),
+                                   [](const Fixture& f) { return f.name == "block_corner"; });
   for (bool fl : {false, true}) {
-    const Fixture* f = nullptr;
-    for (const Fixture& g : all)
-      if (g.name == "block_corner") f = &g;
-    if (f == nullptr) break;
+    if (corner == all.end()) break;
+    const Fixture* f = &*corner;
     benchmark::RegisterBenchmark(
         (std::string("labels/block_corner/3/") + (fl ? "float" : "exact")).c_str(),
         [f, fl](benchmark::State& st) { labels_bench(st, f->task, 3, fl); })

@@ -7,12 +7,6 @@
 namespace fineplan {
 namespace {
 
-Integer floor_of(const Rational& q) {
-  Integer f;
-  mpz_fdiv_q(f.get_mpz_t(), q.get_num_mpz_t(), q.get_den_mpz_t());
-  return f;
-}
-
 // A rational strictly between two critical orientations (either may be the
 // infinite one at the end of the order).
 Rational sample_between(const OrientationValue& lo, const OrientationValue& hi,

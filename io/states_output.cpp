@@ -284,4 +284,19 @@ std::string contiguity_table(const std::vector<Contiguity>& pairs) {
   return out.str();
 }
 
+nlohmann::json estimate_json(const ContactModel& model, const StateModel& states,
+                             const StateModel::Estimate& e, const Orientation& phi) {
+  nlohmann::json candidates = nlohmann::json::array();
+  for (int id : e.candidates) {
+    const ObservableState& s = states.state(id);
+    candidates.push_back({{"state", id},
+                          {"contacts", contacts_json(model, s.contacts)},
+                          {"kind", s.complementary ? "complementary" : "primary"}});
+  }
+  return {{"significant", e.significant},
+          {"candidates", std::move(candidates)},
+          {"free_possible", e.free_possible},
+          {"orientation", orientation_json(phi)}};
+}
+
 }  // namespace fineplan

@@ -68,6 +68,13 @@ std::string confusable_table(const ContactModel& model, const Topology& topo,
 // set strictly inside UPPER's, nominal when G-Nom joins them.
 nlohmann::json contiguity_json(const std::vector<Contiguity>& pairs);
 
+// The answer of `fineplan estimate` (the states an observation at the
+// orientation phi can come from): {"significant", "candidates": [{"state",
+// "contacts", "kind": "primary" | "complementary"}], "free_possible",
+// "orientation"}.
+nlohmann::json estimate_json(const ContactModel& model, const StateModel& states,
+                             const StateModel::Estimate& e, const Orientation& phi);
+
 // One line for the table: the counts, and the pairs contiguous only under
 // deviation (at most 20 listed).
 std::string contiguity_table(const std::vector<Contiguity>& pairs);

@@ -164,6 +164,12 @@ std::string to_decimal(const Rational& q, int digits) {
   return out;
 }
 
+Integer floor_of(const Rational& q) {
+  Integer f;
+  mpz_fdiv_q(f.get_mpz_t(), q.get_num_mpz_t(), q.get_den_mpz_t());
+  return f;
+}
+
 std::string to_rounded(const Rational& q, int places) {
   Integer scale;
   mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(places));

@@ -34,6 +34,9 @@ inline constexpr long kMaxInputDigits = 2000;
 std::optional<Rational> parse_input_number(std::string_view text, bool* too_large = nullptr);
 
 // `"P/Q"` or `"P"` in lowest terms (INTERFACE §3).
+// The largest integer <= q.
+Integer floor_of(const Rational& q);
+
 std::string to_string(const Rational& q);
 
 // A decimal string of `q` with at least `digits` correct significant digits:

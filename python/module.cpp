@@ -114,18 +114,7 @@ class PyTask {
     }
     const Vec3 g{number(fx, "fx"), number(fy, "fy"), number(tau, "tau") / model_.task().rho};
     const StateModel::Estimate e = estimator_->estimate(number(x, "x"), number(y, "y"), o, g);
-    nlohmann::json candidates = nlohmann::json::array();
-    for (int id : e.candidates) {
-      const ObservableState& s = estimator_->state(id);
-      candidates.push_back({{"state", id},
-                            {"contacts", contacts_json(model_, s.contacts)},
-                            {"kind", s.complementary ? "complementary" : "primary"}});
-    }
-    return nlohmann::json{{"significant", e.significant},
-                          {"candidates", std::move(candidates)},
-                          {"free_possible", e.free_possible},
-                          {"orientation", orientation_json(o)}}
-        .dump();
+    return estimate_json(model_, *estimator_, e, o).dump();
   }
   std::string outcomes_text(const std::string& x, const std::string& y, const std::string& phi,
                             const std::string& tx, const std::string& ty, const std::string& tq) {

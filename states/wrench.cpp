@@ -45,11 +45,16 @@ ContactFrame contact_frame(const ContactModel& model, const BasicContact& contac
   return out;
 }
 
+Vec3 form_gradient(const TrigAffine<Rational>& f, const Rational& x, const Rational& y,
+                   const Orientation& phi, const Rational& rho) {
+  const Rational c = phi.cos(), s = phi.sin();
+  const Line<Rational> l = at_orientation(f, c, s);
+  return {l.a, l.b, phi_derivative(f, c, s).at(x, y) / rho};
+}
+
 Vec3 c_surface_normal(const BasicContact& contact, const Rational& x, const Rational& y,
                       const Orientation& phi, const Rational& rho) {
-  const Rational c = phi.cos(), s = phi.sin();
-  const Line<Rational> l = at_orientation(contact.surface.exact, c, s);
-  return {l.a, l.b, phi_derivative(contact.surface.exact, c, s).at(x, y) / rho};
+  return form_gradient(contact.surface.exact, x, y, phi, rho);
 }
 
 FrictionCone friction_cone(const ContactFrame& frame, const Rational& mu, const Rational& rho) {

@@ -76,6 +76,9 @@ ContactFrame contact_frame(const ContactModel& model, const BasicContact& contac
 // its CForm: (dF/dx, dF/dy, (dF/dphi) / rho). Equal to W_h(n) (STATES.md D2).
 Vec3 c_surface_normal(const BasicContact& contact, const Rational& x, const Rational& y,
                       const Orientation& phi, const Rational& rho);
+// The same gradient of any C-surface-type form (a contact's `along`, say).
+Vec3 form_gradient(const TrigAffine<Rational>& f, const Rational& x, const Rational& y,
+                   const Orientation& phi, const Rational& rho);
 
 // The friction cone of one contact in C3 (F4, F5): the planar sector between
 // `edges[0]` = W_h(n - mu J n) (clockwise of the normal) and `edges[1]` =

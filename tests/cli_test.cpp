@@ -23,6 +23,7 @@
 #include <thread>
 
 #include "tests/support/sanitized.h"
+#include "tests/support/shell.h"
 
 extern char** environ;
 
@@ -30,23 +31,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status;
-  std::string out;
-};
+using Outcome = fineplan::testing_support::ShellOutcome;
+using fineplan::testing_support::shell;
 
 // stderr: where the program's standard error goes ("2>&1": with the output).
-// Runs a shell command line; its exit status and standard output.
-Outcome shell(const std::string& cmd) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe.get()))
-    out.append(buf.data(), n);
-  int status = pclose(pipe.release());
-  return {WEXITSTATUS(status), out};
-}
-
 Outcome run(const std::string& binary, const std::string& args,
             const std::string& stderr_to = "2>&1") {
   return shell(std::string(FINEPLAN_BINARY_DIR) + "/apps/" + binary + " " + args + " " + stderr_to);

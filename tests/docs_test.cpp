@@ -13,7 +13,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
-#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -24,6 +23,7 @@
 
 #include "io/task_yaml.h"
 #include "kernel/task.h"
+#include "tests/support/shell.h"
 
 namespace fineplan {
 namespace {
@@ -163,14 +163,7 @@ TEST(TaskFileDoc, TheExampleIsTheDefaultTask) {
 
 // The standard output of `fineplan ARGS` (the release build beside the tests).
 std::string help_of(const std::string& args) {
-  const std::string cmd = FINEPLAN_BINARY_DIR + "/apps/fineplan " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) throw std::runtime_error("cannot run " + cmd);
-  std::string out;
-  char buf[4096];
-  for (std::size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
-  pclose(pipe);
-  return out;
+  return testing_support::shell(FINEPLAN_BINARY_DIR + "/apps/fineplan " + args + " 2>&1").out;
 }
 
 // The words of a line that start with "--".

@@ -336,27 +336,20 @@ Vec3 project(const Vec3& t, const std::vector<Vec3>& kept) {
   return p;
 }
 
-// Contacts of a real configuration whose contact point is at an end of its
-// edge (the along coordinate exactly 0 or the edge's length^2): there a vertex
-// is on a vertex. `toward` is the gradient of along in (x, y, q = rho phi)
-// from the contact's own form (cspace/c_surface.h), signed so that a positive
-// <toward, v> moves the point to that end: the independent reading of the
-// along condition (the model bounds W_z(w) over deviations instead).
-struct EndingContact {
-  Vec3 toward;
-};
-
-std::optional<EndingContact> ending_contact(const BasicContact& c,
-                                            const testing_support::RealDraw& d,
-                                            const Rational& rho) {
-  const Rational cs = d.phi.cos(), sn = d.phi.sin();
-  const Rational value = evaluate(c.along.exact, d.x, d.y, cs, sn);
+// For a contact of a real configuration whose contact point is at an end of
+// its edge (the along coordinate exactly 0 or the edge's length^2: a vertex on
+// a vertex), the gradient of along in (x, y, q = rho phi) from the contact's
+// own form (cspace/c_surface.h), signed so that a positive <toward, v> moves
+// the point to that end: the independent reading of the along condition (the
+// model bounds W_z(w) over deviations instead). nullopt inside the edge.
+std::optional<Vec3> toward_end(const BasicContact& c, const testing_support::RealDraw& d,
+                               const Rational& rho) {
+  const Rational value = evaluate(c.along.exact, d.x, d.y, d.phi.cos(), d.phi.sin());
   const int end = sgn(value) == 0 ? -1 : (value == c.length2 ? 1 : 0);
   if (end == 0) return std::nullopt;
-  const Line<Rational> l = at_orientation(c.along.exact, cs, sn);
-  const Rational dq = phi_derivative(c.along.exact, cs, sn).at(d.x, d.y) / rho;
+  const Vec3 g = form_gradient(c.along.exact, d.x, d.y, d.phi, rho);
   const Rational k(end);
-  return EndingContact{{k * l.a, k * l.b, k * dq}};
+  return Vec3{k * g[0], k * g[1], k * g[2]};
 }
 
 // A velocity of E(t): V = t + diag(p) w with |w| <= |t| (checked exactly).
@@ -486,8 +479,8 @@ TEST_P(Operators, EveryRealOutcomeIsListed) {
           for (std::size_t i = 0; i < cb.size(); ++i) {
             (in(kc, cb[i]) ? kept : made).push_back(rc.normals[i]);
             if (!in(kc, cb[i])) continue;
-            if (auto e = ending_contact(real.contacts()[static_cast<std::size_t>(cb[i])], *d, rho))
-              ending.push_back(e->toward);
+            if (auto w = toward_end(real.contacts()[static_cast<std::size_t>(cb[i])], *d, rho))
+              ending.push_back(*w);
           }
           const Vec3 pt = project(t, kept);
           bool approach = false, leave = false;

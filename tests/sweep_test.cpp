@@ -6,16 +6,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
-#include <memory>
 
 #include "cspace/sweep.h"
 #include "io/json_output.h"
 #include "io/task_yaml.h"
 #include "support/fixtures.h"
 #include "support/names.h"
+#include "support/shell.h"
 
 namespace fineplan {
 namespace {
@@ -68,11 +66,7 @@ TEST_P(SweepFixture, CellSliceEqualsTheCommandLineSlice) {
     const Cell& c = s.cells[i];
     std::string cmd = std::string(FINEPLAN_BINARY_DIR) + "/apps/fineplan slice " + task.string() +
                       " t=" + c.sample.t_string();
-    std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-    std::string out;
-    std::array<char, 4096> buf{};
-    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe.get()))
-      out.append(buf.data(), n);
+    const std::string out = testing_support::shell(cmd).out;
     ASSERT_FALSE(out.empty()) << cmd;
     EXPECT_EQ(nlohmann::json::parse(out), slice_json(model, c.slice)) << cmd;
   }

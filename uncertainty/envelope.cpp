@@ -261,25 +261,22 @@ std::optional<Rational> tan_half_up(const Rational& x, const Rational& slack) {
 Turn outer_turn(const OrientationValue& v, bool lower, bool minus_infinity) {
   if (minus_infinity || v.infinite) return Turn{Rational(1), Rational(0)};
   if (auto q = v.t.rational_value()) return Turn::from_t(*q);
-  // The neighbour of t on the grid of 10^-24, decided exactly: the isolating
-  // interval refined until no grid point lies in it (t is irrational). The
-  // same rational whatever refinement earlier queries made, so outputs do not
-  // depend on what was computed before (python/: one Task for many queries).
+  // The neighbour of t on the grid of 10^-24 below (lower) or above it, decided
+  // by exact comparison from a first guess, as the sweep's samples are
+  // (cspace/sweep.cpp): the same rational whatever refinement earlier queries
+  // made, so outputs do not depend on what was computed before (python/: one
+  // Task for many queries).
   static const Integer grid("1000000000000000000000000");
-  Rational width(1, grid);
-  for (int round = 0; round < 16; ++round) {
-    const auto [lo, hi] = v.t.bounds(width);
-    Integer a, b;
-    const Rational l = lo * grid, h = hi * grid;
-    mpz_fdiv_q(a.get_mpz_t(), l.get_num_mpz_t(), l.get_den_mpz_t());
-    mpz_fdiv_q(b.get_mpz_t(), h.get_num_mpz_t(), h.get_den_mpz_t());
-    if (a == b && Rational(a) != l) return Turn::from_t(Rational(lower ? a : a + 1, grid));
-    width /= Rational(Integer(1) << 32);
-  }
-  // A root so close to a grid point (or on one, undetected rational): the
-  // interval's own end.
-  auto [lo, hi] = v.t.bounds(width);
-  return Turn::from_t(lower ? lo : hi);
+  auto point = [](const Integer& k) {
+    Rational q(k, grid);
+    q.canonicalize();
+    return q;
+  };
+  Integer k = floor_of(v.t.bounds(point(1)).first * grid);
+  while (v.t.compare(point(k)) < 0) --k;
+  while (v.t.compare(point(k + 1)) > 0) ++k;
+  // k / grid <= t <= (k + 1) / grid, both strict since t is irrational
+  return Turn::from_t(point(lower ? k : k + 1));
 }
 
 Rational default_envelope_slack(const Task& task) {

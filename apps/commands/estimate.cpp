@@ -10,6 +10,7 @@
 #include "apps/cli/output.h"
 #include "apps/cli/query.h"
 #include "io/json_output.h"
+#include "io/states_output.h"
 
 namespace fineplan::cli {
 namespace {
@@ -62,17 +63,7 @@ class Estimate final : public Command {
     const Vec3 g{o.fx, o.fy, o.tau / model.task().rho};
     const StateModel::Estimate e = Policy::exact ? states.estimate(o.c.x, o.c.y, o.c.phi, g)
                                                  : states.estimate_float(o.c.x, o.c.y, o.c.phi, g);
-    nlohmann::json candidates = nlohmann::json::array();
-    for (int id : e.candidates) {
-      const ObservableState& s = states.state(id);
-      candidates.push_back({{"state", id},
-                            {"contacts", contacts_json(model, s.contacts)},
-                            {"kind", s.complementary ? "complementary" : "primary"}});
-    }
-    nlohmann::json out = {{"significant", e.significant},
-                          {"candidates", std::move(candidates)},
-                          {"free_possible", e.free_possible},
-                          {"orientation", orientation_json(o.c.phi)}};
+    nlohmann::json out = estimate_json(model, states, e, o.c.phi);
     if (!Policy::exact) out["arithmetic"] = "float";
     return out;
   }
