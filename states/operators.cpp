@@ -630,6 +630,21 @@ void subdivide(const std::array<Vec3, 3>& t, int depth, std::vector<std::array<V
 
 }  // namespace
 
+namespace {
+
+// The contiguous states a triangle's directions may reach (group A): those
+// whose transition is not certified out on the whole triangle.
+std::vector<int> triangle_states(const StateOperators& so, const std::array<Vec3, 3>& tri,
+                                 const VelocityUncertainty& p) {
+  std::vector<int> out;
+  for (const Transition& tr : so.transitions)
+    if ((tr.whole || !cone_out(tr.generators, tri, p)) && (out.empty() || out.back() != tr.to))
+      out.push_back(tr.to);
+  return out;
+}
+
+}  // namespace
+
 Outcomes triangle_outcomes(const OperatorModel& ops, int state, const std::array<Vec3, 3>& tri) {
   const StateOperators& so = ops.state(state);
   const VelocityUncertainty& p = ops.velocity();
@@ -641,11 +656,25 @@ Outcomes triangle_outcomes(const OperatorModel& ops, int state, const std::array
     return std::any_of(pc.normals.begin(), pc.normals.end(),
                        [&](const std::optional<Cone>& n) { return n && cone_out(*n, tri, p); });
   });
-  for (const Transition& tr : so.transitions)
-    if ((tr.whole || !cone_out(tr.generators, tri, p)) &&
-        (possible.states.empty() || possible.states.back() != tr.to))
-      possible.states.push_back(tr.to);
+  possible.states = triangle_states(so, tri, p);
   return possible;
+}
+
+PieceOutcomes triangle_piece_outcomes(const OperatorModel& ops, int state,
+                                      const std::array<Vec3, 3>& tri) {
+  const StateOperators& so = ops.state(state);
+  const VelocityUncertainty& p = ops.velocity();
+  PieceOutcomes out;
+  for (const OperatorPiece& pc : so.pieces) {
+    out.self.push_back(balance_out(pc.reaction, tri, p) ? 0 : 1);
+    out.free.push_back(
+        std::any_of(pc.normals.begin(), pc.normals.end(),
+                    [&](const std::optional<Cone>& n) { return n && cone_out(*n, tri, p); })
+            ? 0
+            : 1);
+  }
+  out.states = triangle_states(so, tri, p);
+  return out;
 }
 
 std::vector<std::array<Vec3, 3>> sphere_triangles(int depth) {

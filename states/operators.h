@@ -207,4 +207,16 @@ std::vector<std::array<Vec3, 3>> sphere_triangles(int depth);
 // phase-2 outcomes not certified impossible on the whole triangle.
 Outcomes triangle_outcomes(const OperatorModel& ops, int state, const std::array<Vec3, 3>& tri);
 
+// triangle_outcomes piece by piece: self and free decided on each sub-piece
+// of ops.state(state).pieces alone (1: not certified impossible there), the
+// transitions as triangle_outcomes gives them. triangle_outcomes' self (free)
+// is the OR of these. For plans that know which sub-pieces the part can be in
+// (planner/forward.h).
+struct PieceOutcomes {
+  std::vector<char> self, free;  // per sub-piece
+  std::vector<int> states;
+};
+PieceOutcomes triangle_piece_outcomes(const OperatorModel& ops, int state,
+                                      const std::array<Vec3, 3>& tri);
+
 }  // namespace fineplan

@@ -33,7 +33,9 @@
 //      eps_phi_r) is in CU_h for every h in CB, and in DC(E)
 //      (StateModel::config_observable);
 //    - Prop 5.6 (L2791): that observation is in DC(E') for every contiguous
-//      E' of lower order.
+//      E' of lower order;
+//    - decision 0025: c lies in the box (states/piece_boxes.h) of an operator
+//      sub-piece of E that holds its orientation.
 //    Zero failures; the draws, the real contact configurations and how many
 //    deviations fell on their bounds are reported.
 // Prop 5.3 is checked in topology_test (AdjacentStatesHaveDifferentOrders),
@@ -54,6 +56,8 @@
 #include "kernel/task_validate.h"
 #include "states/contiguity.h"
 #include "states/observation.h"
+#include "states/operators.h"
+#include "states/piece_boxes.h"
 #include "tests/support/deviated_world.h"
 #include "tests/support/fixtures.h"
 #include "tests/support/names.h"
@@ -227,6 +231,7 @@ TEST_P(Propositions, Corollary55AndProposition54OnThePieces) {
 struct Counts {
   long draws = 0, real_contacts = 0, checked = 0, complementary = 0, lower = 0, observed = 0;
   long grasp_at_bound = 0, offsets = 0, offsets_on_bound = 0;  // of the valid worlds
+  long boxed = 0;  // held by an operator sub-piece's box (decision 0025)
 };
 
 // Props 5.2, 5.4, 5.5 and 5.6 at real configurations of deviated worlds.
@@ -236,6 +241,9 @@ TEST_P(Propositions, DeviatedWorldsSatisfyPropositions52To56) {
   const ContactModel& model = *b.model;
   const PrimaryStates& ps = b.topo->states;
   const StateModel& states = *b.states;
+  const OperatorModel ops(model, *b.topo, states.cur());
+  const std::vector<std::vector<std::optional<ConfigBox>>> boxes =
+      piece_boxes(model, states.cur(), ops);
   std::map<std::vector<int>, std::vector<int>> by_set;  // contact set -> states
   for (const PrimaryState& s : ps.states) by_set[s.contacts].push_back(s.id);
   const auto bounds = testing_support::deviation_bounds(task);
@@ -290,6 +298,24 @@ TEST_P(Propositions, DeviatedWorldsSatisfyPropositions52To56) {
       for (int id : found->second)
         if (piece_holds(b.pieces[static_cast<std::size_t>(id)], r)) holding.push_back(id);
       EXPECT_FALSE(holding.empty()) << "Prop 5.2: in no realization piece; " << where();
+      // Decision 0025: an operator sub-piece of such a state holds phi, and
+      // its box holds (x, y, rho phi).
+      {
+        const RationalBounds half = atan2_bounds(r.u, r.w, Rational(1, 1000000000));
+        const Rational q_lo = model.task().rho * half.lo * 2, q_hi = model.task().rho * half.hi * 2;
+        bool boxed = false;
+        for (int id : found->second) {
+          const std::vector<OperatorPiece>& sub = ops.state(id).pieces;
+          for (std::size_t j = 0; j < sub.size() && !boxed; ++j) {
+            const std::optional<ConfigBox>& bx = boxes[static_cast<std::size_t>(id)][j];
+            boxed = bx && turn_in(sub[j].range, r) && bx->lo[0] <= d->x && d->x <= bx->hi[0] &&
+                    bx->lo[1] <= d->y && d->y <= bx->hi[1] && bx->lo[2] <= q_hi &&
+                    q_lo <= bx->hi[2];
+          }
+        }
+        n.boxed += boxed ? 1 : 0;
+        EXPECT_TRUE(boxed) << "decision 0025: in no operator sub-piece's box; " << where();
+      }
       // Prop 5.4: in DR of every contiguous state of lower order.
       for (int id : holding)
         for (int lo : lower_neighbours(b, id)) {
@@ -335,8 +361,9 @@ TEST_P(Propositions, DeviatedWorldsSatisfyPropositions52To56) {
   RecordProperty("complementary", static_cast<int>(n.complementary));
   std::cout << "[ props    ] " << GetParam().name << ": " << valid_worlds << " valid worlds, "
             << n.draws << " draws, " << n.real_contacts << " real contacts, " << n.checked
-            << " of a primary contact set checked (" << n.lower << " contiguous lower states, "
-            << n.observed << " observations), " << n.complementary
+            << " of a primary contact set checked (" << n.boxed << " in a sub-piece's box, "
+            << n.lower << " contiguous lower states, " << n.observed << " observations), "
+            << n.complementary
             << " of a contact set no primary state has; on the bounds: " << n.grasp_at_bound
             << " grasp rotations, " << n.offsets_on_bound << " of " << n.offsets
             << " static vertex offsets\n";
