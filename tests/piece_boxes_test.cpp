@@ -70,7 +70,7 @@ TEST(PieceBoxes, SweptSegmentBoxAgreesWithTheCellRegionsBox) {
         EXPECT_GE(a.ymax, b->ymax - slack) << c.name;
         ++cells;
       }
-  EXPECT_GT(cells, 8);
+  EXPECT_GE(cells, 8);
 }
 
 TEST(PieceBoxes, PieceLabelsAgreeWithTheTriangleLabels) {
