@@ -79,7 +79,7 @@ TEST(PieceBoxes, PieceLabelsAgreeWithTheTriangleLabels) {
   long pieces = 0, labels = 0;
   for (int id = 0; id < w.ops.size(); ++id) {
 #ifdef FINEPLAN_SANITIZED
-    if (id % 8 != 0) continue;
+    if (id % 16 != 0) continue;
 #endif
     const StateOperators& so = w.ops.state(id);
     pieces += static_cast<long>(so.pieces.size());

@@ -34,7 +34,7 @@
 //      (StateModel::config_observable);
 //    - Prop 5.6 (L2791): that observation is in DC(E') for every contiguous
 //      E' of lower order;
-//    - decision 0025: c lies in the box (states/piece_boxes.h) of an operator
+//    - decision 0025 (release build): c lies in the box (states/piece_boxes.h) of an operator
 //      sub-piece of E that holds its orientation.
 //    Zero failures; the draws, the real contact configurations and how many
 //    deviations fell on their bounds are reported.
@@ -241,9 +241,11 @@ TEST_P(Propositions, DeviatedWorldsSatisfyPropositions52To56) {
   const ContactModel& model = *b.model;
   const PrimaryStates& ps = b.topo->states;
   const StateModel& states = *b.states;
+#ifndef FINEPLAN_SANITIZED  // the box check runs in the release build only (minutes under ASan)
   const OperatorModel ops(model, *b.topo, states.cur());
   const std::vector<std::vector<std::optional<ConfigBox>>> boxes =
       piece_boxes(model, states.cur(), ops);
+#endif
   std::map<std::vector<int>, std::vector<int>> by_set;  // contact set -> states
   for (const PrimaryState& s : ps.states) by_set[s.contacts].push_back(s.id);
   const auto bounds = testing_support::deviation_bounds(task);
@@ -298,6 +300,7 @@ TEST_P(Propositions, DeviatedWorldsSatisfyPropositions52To56) {
       for (int id : found->second)
         if (piece_holds(b.pieces[static_cast<std::size_t>(id)], r)) holding.push_back(id);
       EXPECT_FALSE(holding.empty()) << "Prop 5.2: in no realization piece; " << where();
+#ifndef FINEPLAN_SANITIZED
       // Decision 0025: an operator sub-piece of such a state holds phi, and
       // its box holds (x, y, rho phi).
       {
@@ -316,6 +319,7 @@ TEST_P(Propositions, DeviatedWorldsSatisfyPropositions52To56) {
         n.boxed += boxed ? 1 : 0;
         EXPECT_TRUE(boxed) << "decision 0025: in no operator sub-piece's box; " << where();
       }
+#endif
       // Prop 5.4: in DR of every contiguous state of lower order.
       for (int id : holding)
         for (int lo : lower_neighbours(b, id)) {
