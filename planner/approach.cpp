@@ -9,6 +9,7 @@
 #include "cspace/classify.h"
 #include "cspace/policy.h"
 #include "kernel/certified.h"
+#include "planner/forward.h"
 
 namespace fineplan {
 namespace {
@@ -50,11 +51,6 @@ bool in_convex(const std::vector<Point2>& poly, const Point2& q) {
   return true;
 }
 
-TurnRange widened(const TurnRange& phi, const ContactEnvelope& env) {
-  if (env.whole_turn || phi.whole) return {Turn{}, Turn{}, true};
-  return {phi.from.turned(-env.tau), phi.to.turned(env.tau), false};
-}
-
 // A point of the contact's cut for the arc's rotations theta: the nominal
 // contact at the edge's first end, turned by theta's first rotation.
 Point2 cut_point(const ContactModel& model, const BasicContact& c, const TurnRange& theta) {
@@ -73,7 +69,7 @@ bool cu_meets(const ContactModel& model, const ContactEnvelope& env,
               const std::vector<Point2>& given, const TurnRange& phi) {
   // Its hull, so that a box of no size (no tolerance) is a point or a segment.
   const std::vector<Point2> poly = hull(given);
-  const TurnRange theta = widened(phi, env);
+  const TurnRange theta = arc_over(env, phi);
   const BasicContact& c = model.contacts().at(static_cast<Index>(env.contact));
   if (in_convex(poly, cut_point(model, c, theta))) return true;
   if (poly.size() == 1) return cut_meets_segment(model, env, poly[0], poly[0], theta);
@@ -113,28 +109,22 @@ struct Prism {
   bool ok = false;
 };
 
-Rational upper_norm(const Vec3& t) {
-  const Rational tt = t[0] * t[0] + t[1] * t[1] + t[2] * t[2];
-  const RationalBounds b = sqrt_bounds(tt, Rational(1, 1000000));
-  return simplest_rational(b.hi, b.hi + Rational(1, 1000000));
-}
-
 Prism prism(const Task& task, const Configuration& start, const Vec3& t, const Rational& s) {
   Prism p;
   const Uncertainty& u = task.uncertainty;
   const Rational& r = u.robot_position;
-  p.n = upper_norm(t);
-  const Rational px = u.velocity[0] * p.n, py = u.velocity[1] * p.n, pq = u.velocity[2] * p.n;
+  p.n = speed_bound(t);
+  const VelocityBox v = velocity_box(t, velocity_uncertainty(task));
   p.start_box = {Point2{start.x - r, start.y - r}, Point2{start.x + r, start.y + r}};
-  p.end_box = {Point2{start.x - r + s * (t[0] - px), start.y - r + s * (t[1] - py)},
-               Point2{start.x + r + s * (t[0] + px), start.y + r + s * (t[1] + py)}};
+  p.end_box = {Point2{start.x - r + s * v[0][0], start.y - r + s * v[1][0]},
+               Point2{start.x + r + s * v[0][1], start.y + r + s * v[1][1]}};
   std::vector<Point2> pts;
   for (const auto& b : {p.start_box, p.end_box})
     for (const Point2& q : box(b[0], b[1])) pts.push_back(q);
   p.swept = hull(pts);
   const Rational slack(1, 1000000000);
   const Rational delta = degrees_to_radians_bounds(u.robot_orientation, slack).hi;
-  const Rational lo_q = t[2] - pq, hi_q = t[2] + pq;
+  const Rational &lo_q = v[2][0], &hi_q = v[2][1];
   const Rational down = delta + s * (sgn(lo_q) < 0 ? -lo_q : Rational(0)) / task.rho;
   const Rational up = delta + s * (sgn(hi_q) > 0 ? hi_q : Rational(0)) / task.rho;
   if (down >= 1 || up >= 1) return p;  // radians: more than the approach is for

@@ -18,9 +18,14 @@ Rational max_product(const Interval& a, const Interval& b) {
 
 }  // namespace
 
-VelocityBox velocity_box(const Vec3& t, const VelocityUncertainty& p) {
+Rational speed_bound(const Vec3& t) {
   const Rational tt = t[0] * t[0] + t[1] * t[1] + t[2] * t[2];
-  const Rational n = sqrt_bounds(tt, Rational(1, 1000000)).hi;
+  const RationalBounds b = sqrt_bounds(tt, Rational(1, 1000000));
+  return simplest_rational(b.hi, b.hi + Rational(1, 1000000));
+}
+
+VelocityBox velocity_box(const Vec3& t, const VelocityUncertainty& p) {
+  const Rational n = speed_bound(t);
   const std::array<Rational, 3> rel{p.p_x, p.p_y, p.p_q};
   VelocityBox v;
   for (Index i = 0; i < 3; ++i) v[i] = {t[i] - rel[i] * n, t[i] + rel[i] * n};

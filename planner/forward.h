@@ -33,8 +33,12 @@
 
 namespace fineplan {
 
-// Per coordinate, [lo, hi] of the velocities V of E(t): t_i -+ p_i N, N >= |t|
-// rational (t != 0).
+// N >= |t|: the simplest rational within 10^-6 above sqrt(t . t).
+Rational speed_bound(const Vec3& t);
+
+// Per coordinate, [lo, hi] of the velocities V of E(t): t_i -+ p_i N, N =
+// speed_bound(t) (t != 0). The certified approach (planner/approach.h) sweeps
+// the same box.
 using VelocityBox = std::array<std::array<Rational, 2>, 3>;
 VelocityBox velocity_box(const Vec3& t, const VelocityUncertainty& p);
 

@@ -628,10 +628,6 @@ void subdivide(const std::array<Vec3, 3>& t, int depth, std::vector<std::array<V
   subdivide({ab, bc, ca}, depth - 1, out);
 }
 
-}  // namespace
-
-namespace {
-
 // The contiguous states a triangle's directions may reach (group A): those
 // whose transition is not certified out on the whole triangle.
 std::vector<int> triangle_states(const StateOperators& so, const std::array<Vec3, 3>& tri,
@@ -643,6 +639,14 @@ std::vector<int> triangle_states(const StateOperators& so, const std::array<Vec3
   return out;
 }
 
+// Is losing contact certified impossible on the sub-piece for the whole
+// triangle (some contact with every generator out)?
+bool free_out(const OperatorPiece& pc, const std::array<Vec3, 3>& tri,
+              const VelocityUncertainty& p) {
+  return std::any_of(pc.normals.begin(), pc.normals.end(),
+                     [&](const std::optional<Cone>& n) { return n && cone_out(*n, tri, p); });
+}
+
 }  // namespace
 
 Outcomes triangle_outcomes(const OperatorModel& ops, int state, const std::array<Vec3, 3>& tri) {
@@ -652,10 +656,8 @@ Outcomes triangle_outcomes(const OperatorModel& ops, int state, const std::array
   possible.self = !std::all_of(so.pieces.begin(), so.pieces.end(), [&](const OperatorPiece& pc) {
     return balance_out(pc.reaction, tri, p);
   });
-  possible.free = !std::all_of(so.pieces.begin(), so.pieces.end(), [&](const OperatorPiece& pc) {
-    return std::any_of(pc.normals.begin(), pc.normals.end(),
-                       [&](const std::optional<Cone>& n) { return n && cone_out(*n, tri, p); });
-  });
+  possible.free = !std::all_of(so.pieces.begin(), so.pieces.end(),
+                               [&](const OperatorPiece& pc) { return free_out(pc, tri, p); });
   possible.states = triangle_states(so, tri, p);
   return possible;
 }
@@ -667,11 +669,7 @@ PieceOutcomes triangle_piece_outcomes(const OperatorModel& ops, int state,
   PieceOutcomes out;
   for (const OperatorPiece& pc : so.pieces) {
     out.self.push_back(balance_out(pc.reaction, tri, p) ? 0 : 1);
-    out.free.push_back(
-        std::any_of(pc.normals.begin(), pc.normals.end(),
-                    [&](const std::optional<Cone>& n) { return n && cone_out(*n, tri, p); })
-            ? 0
-            : 1);
+    out.free.push_back(free_out(pc, tri, p) ? 0 : 1);
   }
   out.states = triangle_states(so, tri, p);
   return out;

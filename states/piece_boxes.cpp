@@ -23,6 +23,12 @@ RationalBounds angle_bounds(const Turn& t, const Rational& slack) {
   return {a.lo * 2, a.hi * 2};
 }
 
+// The slack of the atan and norm bounds here: 2^-40 (radians, mm).
+const Rational& bound_slack() {
+  static const Rational s = Rational(1) / Rational(Integer(1) << 40);
+  return s;
+}
+
 Integer ceil_of(const Rational& q) {
   return -floor_of(-q);
 }
@@ -70,7 +76,7 @@ ConfigBox snap_outward(const ConfigBox& box, const Integer& grid) {
 }
 
 std::array<Rational, 2> q_bounds(const TurnRange& range, const Rational& rho) {
-  const Rational slack = Rational(1) / Rational(Integer(1) << 40);
+  const Rational& slack = bound_slack();
   if (!range.whole && sgn(range.from.w) != 0 && sgn(range.to.w) != 0) {
     const RationalBounds a = angle_bounds(range.from, slack);
     const RationalBounds b = angle_bounds(range.to, slack);
@@ -78,6 +84,8 @@ std::array<Rational, 2> q_bounds(const TurnRange& range, const Rational& rho) {
   }
   return {rho * -4, rho * 4};
 }
+
+namespace {
 
 // Adds to `box` the points c + R(theta) v, theta in `theta`: the arc's ends,
 // and the axis directions it passes (|v| rounded up).
@@ -97,7 +105,7 @@ void add_arc(std::optional<RegionBox>& box, const Point2& c, const Point2& v,
     add(c.x, c.y);
     return;
   }
-  const Rational len = norm_bounds(v.x, v.y, Rational(1) / Rational(Integer(1) << 40)).hi;
+  const Rational len = norm_bounds(v.x, v.y, bound_slack()).hi;
   const std::array<Point2, 4> axes{
       Point2{Rational(1), Rational(0)}, Point2{Rational(0), Rational(1)},
       Point2{Rational(-1), Rational(0)}, Point2{Rational(0), Rational(-1)}};
@@ -112,12 +120,6 @@ void add_arc(std::optional<RegionBox>& box, const Point2& c, const Point2& v,
     if (direction_in_arc(d1, d2, a)) add(c.x + len * a.x, c.y + len * a.y);
 }
 
-// The rotations of a contact's arc over the gripper orientations `range`.
-TurnRange arc_rotations(const ContactEnvelope& env, const TurnRange& range) {
-  if (env.whole_turn || range.whole) return TurnRange{Turn{}, Turn{}, true};
-  return {range.from.turned(-env.tau), range.to.turned(env.tau), false};
-}
-
 // The box of the state's configurations with orientation in `range`: the
 // intersection of its contacts' swept boxes; nullopt when they miss.
 std::optional<RegionBox> contacts_box(const ContactModel& model, const Envelopes& cur,
@@ -125,7 +127,7 @@ std::optional<RegionBox> contacts_box(const ContactModel& model, const Envelopes
   std::optional<RegionBox> box;
   for (int h : contacts) {
     const ContactEnvelope& env = cur.contacts[static_cast<Index>(h)];
-    RegionBox b = swept_segment_box(contact_sweep(model, env, arc_rotations(env, range)));
+    RegionBox b = swept_segment_box(contact_sweep(model, env, arc_over(env, range)));
     // The rounding of tau (EnvelopeCell::slack) widens the cut.
     b.xmin -= env.slack;
     b.ymin -= env.slack;
@@ -143,6 +145,8 @@ std::optional<RegionBox> contacts_box(const ContactModel& model, const Envelopes
   }
   return box;
 }
+
+}  // namespace
 
 RegionBox swept_segment_box(const SweptSegment& s) {
   std::optional<RegionBox> box;

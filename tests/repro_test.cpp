@@ -23,6 +23,7 @@
 #include "io/task_yaml.h"
 #include "kernel/task.h"
 #include "tests/support/contact_oracle.h"
+#include "tests/support/shell.h"
 
 namespace {
 
@@ -40,19 +41,15 @@ Outcome run(const std::string& args) {
   const fs::path err = fs::temp_directory_path() / ("fineplan_repro_" + std::to_string(::getpid()));
   const std::string cmd =
       std::string(FINEPLAN_BINARY_DIR) + "/apps/fineplan " + args + " 2>" + err.string();
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe.get()))
-    out.append(buf.data(), n);
-  const int status = pclose(pipe.release());
+  const fineplan::testing_support::ShellOutcome r = fineplan::testing_support::shell(cmd);
   std::string text;
+  std::array<char, 4096> buf{};
   if (FILE* f = std::fopen(err.c_str(), "r")) {
     while (std::size_t n = std::fread(buf.data(), 1, buf.size(), f)) text.append(buf.data(), n);
     std::fclose(f);
   }
   fs::remove(err);
-  return {WEXITSTATUS(status), out, text};
+  return {r.status, r.out, text};
 }
 
 std::string task(const std::string& name) {

@@ -300,6 +300,11 @@ TurnRange arc_at(const ContactEnvelope& env, const Turn& phi) {
   return {phi.turned(-env.tau), phi.turned(env.tau), false};
 }
 
+TurnRange arc_over(const ContactEnvelope& env, const TurnRange& range) {
+  if (env.whole_turn || range.whole) return {Turn{}, Turn{}, true};
+  return {range.from.turned(-env.tau), range.to.turned(env.tau), false};
+}
+
 Envelopes envelopes(const ContactModel& model, const Topology& topo, Variant variant,
                     const Rational& slack) {
   if (sign(slack) <= 0) throw std::invalid_argument("envelopes: slack <= 0");
@@ -474,8 +479,7 @@ Envelopes envelopes(const ContactModel& model, const Topology& topo, Variant var
       bool meets = false;
       for (const EnvelopeSpan& s : env.spans) meets = meets || ranges_overlap(closure, s.extended);
       if (!meets) continue;
-      ec.theta = env.whole_turn ? TurnRange{Turn{}, Turn{}, true}
-                                : TurnRange{ec.lo.turned(-env.tau), ec.hi.turned(env.tau), false};
+      ec.theta = arc_over(env, TurnRange{ec.lo, ec.hi, false});
       ec.slack = env.slack;
       ec.spread = h * extent(ec.lo, ec.hi);
       env.cells.push_back(ec);

@@ -98,6 +98,9 @@ std::optional<Rational> tan_half_up(const Rational& x, const Rational& slack);
 
 // The rotations of the arc at observed orientation phi: [phi - tau, phi + tau].
 TurnRange arc_at(const ContactEnvelope& env, const Turn& phi);
+// The same over a range of orientations: [from - tau, to + tau], every
+// rotation when the range or the envelope turns all the way.
+TurnRange arc_over(const ContactEnvelope& env, const TurnRange& range);
 
 // Is p in the cut of the envelope for the given rotations of the arc
 // (arc_at(env, phi) for CUl(phi), a cell's theta for its region)? Exact.
