@@ -8,6 +8,7 @@ set(FINEPLAN_APP_SOURCES
   cli/args.cpp
   cli/engine.cpp
   cli/output.cpp
+  cli/plan_file.cpp
   commands/registry.cpp
   commands/classify.cpp
   commands/slice.cpp
@@ -24,7 +25,8 @@ set(FINEPLAN_APP_SOURCES
   commands/outcomes.cpp
   commands/operators.cpp
   commands/plan.cpp
-  commands/verify.cpp)
+  commands/verify.cpp
+  commands/view.cpp)
 function(fineplan_app name policy)
   add_executable(${name} ${FINEPLAN_APP_SOURCES})
   target_link_libraries(${name} PRIVATE fineplan::io CLI11::CLI11 Threads::Threads)

@@ -4,7 +4,12 @@
 # uncertainty <- states <- io <- apps): nothing in them includes io/, a serializer or
 # yaml-cpp (docs/decisions/0012).
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-fineplan_library(io SOURCES ${IO_SOURCES} DEPS fineplan::planner nlohmann_json::nlohmann_json)
+# The viewer's page (io/viewer/page.html) compiled in, as the default task is.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/viewer/page.html FINEPLAN_VIEW_PAGE)
+configure_file(view_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/view_page.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/viewer/page.html)
+fineplan_library(io SOURCES ${IO_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/view_page.cpp DEPS fineplan::planner nlohmann_json::nlohmann_json)
 # yaml-cpp only behind io/task_yaml.cpp (the reader); tests that read
 # expectation files link it themselves.
 target_link_libraries(fineplan_io PRIVATE yaml-cpp)

@@ -233,12 +233,6 @@ CellRegion intersect_all(const std::vector<int>& contacts, F region_of) {
   return acc ? std::move(*acc) : CellRegion();
 }
 
-CellRegion cut_region(const ContactModel& model, const Envelopes& env, int h, const Turn& phi) {
-  const ContactEnvelope& e = env.contacts[static_cast<std::size_t>(h)];
-  if (!orientation_in_envelope(e, phi)) return {};
-  return swept_segment_region(contact_sweep(model, e, arc_at(e, phi)), env.requested_slack);
-}
-
 CellRegion piece_region(const ContactModel& model, const Envelopes& env, int h, int cell) {
   const ContactEnvelope& e = env.contacts[static_cast<std::size_t>(h)];
   CellRegion out;
@@ -432,9 +426,9 @@ void dr_dc_pictures(const StateModel& m, std::vector<std::pair<std::string, std:
       const PrimaryState& s = topo.states.states[static_cast<std::size_t>(c.state)];
       const Turn phi = Turn::of(c.phi);
       DrDc r;
-      r.dr = intersect_all(s.contacts, [&](int h) { return cut_region(model, m.cur(), h, phi); });
+      r.dr = contacts_cut(model, m.cur(), s.contacts, phi);
       if (r.dr.is_empty()) continue;
-      r.dc = intersect_all(s.contacts, [&](int h) { return cut_region(model, m.cu(), h, phi); });
+      r.dc = contacts_cut(model, m.cu(), s.contacts, phi);
       r.dr_piece =
           intersect_all(s.contacts, [&](int h) { return piece_region(model, m.cur(), h, c.cell); });
       out.push_back({state_file("dr_dc", s.id), dr_dc_picture(m, s, c, r)});

@@ -8,8 +8,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   graphviz librsvg2-bin
   pybind11-dev python3-dev python3-pytest
+  libjs-three
 )
-if [ "${1:-}" = "--dev" ]; then packages+=(clang-format clang-tidy valgrind); fi
+# chromium: the viewer's test loads its pages in headless Chromium.
+if [ "${1:-}" = "--dev" ]; then packages+=(clang-format clang-tidy valgrind chromium); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -32,9 +32,11 @@ build/release/apps/fineplan plan default --json out/plan.json --dot out/plan.dot
 status=0
 build/release/apps/fineplan verify default out/plan.json || status=$?
 [ "$status" -eq 0 ] || [ "$status" -eq 3 ] || exit "$status"
+build/release/apps/fineplan view default --plan out/plan.json --html out/view.html
 echo "fineplan: topology in out/cspace.json; G-Nom in out/gnom.svg; slices in out/cspace/;"
 echo "          envelopes and cell regions in out/uncertainty.json; pictures in out/uncertainty/;"
 echo "          states, their reaction cones, force domains and confusable pairs in out/states.json;"
 echo "          their pictures (DR / DC, DGr, DG) in out/states/; the goal state's directions by"
 echo "          possible outcome in out/operators.json and out/operators.svg; the plan (or why"
-echo "          there is none) in out/plan.json, its graph in out/plan.dot and out/plan.svg"
+echo "          there is none) in out/plan.json, its graph in out/plan.dot and out/plan.svg;"
+echo "          the contact space in 3-D with the plan: open out/view.html in a browser"

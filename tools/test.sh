@@ -56,8 +56,12 @@ cmake_package() {
 stage "cmake package" cmake_package
 # The Python bindings against the command line (tests/python), with Debian's
 # interpreter (the one python3-dev's headers and python3-pytest belong to).
-stage "python bindings" env PYTHONPATH=build/release/python \
-  FINEPLAN_BIN=build/release/apps/fineplan /usr/bin/python3 -m pytest -q tests/python
+# With them, the viewer's pages in headless Chromium (tests/python/test_view.py);
+# its screenshots stay in build/release/screenshots.
+stage "python bindings and viewer" env PYTHONPATH=build/release/python \
+  FINEPLAN_BIN=build/release/apps/fineplan FINEPLAN_SCREENSHOTS=build/release/screenshots \
+  /usr/bin/python3 -m pytest -q tests/python
+echo "the viewer's screenshots: $(ls build/release/screenshots/*.png 2>/dev/null | wc -l) in build/release/screenshots/"
 stage "sanitizer build" configure_build debug
 stage "sanitizer tests" ctest --preset debug -j"$(nproc)"
 random_counts debug

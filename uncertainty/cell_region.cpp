@@ -758,6 +758,20 @@ SweptSegment contact_sweep(const ContactModel& model, const ContactEnvelope& env
           theta, env.r};
 }
 
+CellRegion contacts_cut(const ContactModel& model, const Envelopes& env,
+                        const std::vector<int>& contacts, const Turn& phi) {
+  std::optional<CellRegion> acc;
+  for (int h : contacts) {
+    const ContactEnvelope& e = env.contacts[static_cast<std::size_t>(h)];
+    if (!orientation_in_envelope(e, phi)) return {};
+    CellRegion r =
+        swept_segment_region(contact_sweep(model, e, arc_at(e, phi)), env.requested_slack);
+    acc = acc ? intersection(*acc, r) : std::move(r);
+    if (acc->is_empty()) break;
+  }
+  return acc ? std::move(*acc) : CellRegion();
+}
+
 CellRegion cell_region(const ContactModel& model, const ContactEnvelope& env,
                        const EnvelopeCell& cell, const Rational& slack) {
   return swept_segment_region(contact_sweep(model, env, cell.theta), slack);

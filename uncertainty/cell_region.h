@@ -161,6 +161,13 @@ SweptSegment contact_sweep(const ContactModel& model, const ContactEnvelope& env
 CellRegion cell_region(const ContactModel& model, const ContactEnvelope& env,
                        const EnvelopeCell& cell, const Rational& slack);
 
+// The cut at rotation phi of the intersection over `contacts` of their
+// envelopes (Prop 5.5): DC(E) at phi with the CU envelopes, DR(E) at phi with
+// CUr. Empty when some contact's envelope misses phi. Within the envelopes'
+// requested slack, outward.
+CellRegion contacts_cut(const ContactModel& model, const Envelopes& env,
+                        const std::vector<int>& contacts, const Turn& phi);
+
 // The regions of every cell of every contact (by contact index, then by
 // cell), within the envelopes' requested slack, summarized; `progress` is
 // called with (done, total) cells.

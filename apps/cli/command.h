@@ -47,5 +47,6 @@ std::unique_ptr<Command> make_outcomes();
 std::unique_ptr<Command> make_operators();
 std::unique_ptr<Command> make_plan();
 std::unique_ptr<Command> make_verify();
+std::unique_ptr<Command> make_view();
 
 }  // namespace fineplan::cli

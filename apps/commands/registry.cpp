@@ -20,6 +20,7 @@ std::vector<std::unique_ptr<Command>> all_commands() {
   out.push_back(make_operators());
   out.push_back(make_plan());
   out.push_back(make_verify());
+  out.push_back(make_view());
   return out;
 }
 

@@ -3,16 +3,14 @@
 // false one. Exit 0 valid, 3 invalid, 2 when the file cannot be read.
 #include <CLI/CLI.hpp>
 
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "apps/cli/args.h"
 #include "apps/cli/command.h"
 #include "apps/cli/engine.h"
 #include "apps/cli/output.h"
-#include "io/plan_output.h"
+#include "apps/cli/plan_file.h"
 #include "planner/verify.h"
 
 namespace fineplan::cli {
@@ -33,18 +31,7 @@ class Verify final : public Command {
   int run() override {
     timeout_.arm();
     require_positional(plan_path_, "PLAN");
-    std::ifstream in(plan_path_);
-    if (!in) throw UsageError(plan_path_ + ": cannot read the plan file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    PlanClaims claims;
-    try {
-      claims = plan_claims(nlohmann::json::parse(text.str()));
-    } catch (const nlohmann::json::parse_error& e) {
-      throw UsageError(plan_path_ + ": not JSON (" + e.what() + ")");
-    } catch (const std::runtime_error& e) {
-      throw UsageError(plan_path_ + ": " + e.what());
-    }
+    const PlanClaims claims = read_plan_file(plan_path_);
     ContactModel model = load_model(task_.path);
     Engine engine(model);
     set_activity("computing the states of " + task_.path);
