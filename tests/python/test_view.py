@@ -43,9 +43,14 @@ def browse(*args):
         return run(chromium(), *FLAGS, "--user-data-dir=" + profile, *args)
 
 
+def fragment(path):
+    """The "#..." of a page's address, or nothing."""
+    return "#" + path.split("#", 1)[1] if "#" in path else ""
+
+
 def body_attributes(html_path):
     """The <body> element's data- attributes after the page's scripts ran."""
-    out = browse("--dump-dom", "file://" + os.path.abspath(html_path))
+    out = browse("--dump-dom", "file://" + os.path.abspath(html_path.split("#")[0]) + fragment(html_path))
     assert out.returncode == 0, out.stderr[-2000:]
     m = re.search(r"<body([^>]*)>", out.stdout)
     assert m, "no <body> in the dumped DOM"
@@ -106,6 +111,17 @@ def coloured_fraction(path, left):
     return coloured / total
 
 
+def pixels_near(path, left, rgb):
+    """How many pixels of the 3-D view are within 12 of the colour rgb."""
+    width, height, ch, rows = png_pixels(path)
+    count = 0
+    for row in rows:
+        for x in range(left, width):
+            if all(abs(row[x * ch + k] - rgb[k]) <= 12 for k in range(3)):
+                count += 1
+    return count
+
+
 def states_of(task):
     out = run(FINEPLAN, "cspace", task)
     assert out.returncode == 0, out.stderr
@@ -122,7 +138,8 @@ def view(task, name, *extra):
 
 def screenshot(html, name):
     png = os.path.join(SHOTS, name + ".png")
-    out = browse("--window-size=1400,900", "--screenshot=" + os.path.abspath(png), "file://" + os.path.abspath(html))
+    out = browse("--window-size=1400,900", "--screenshot=" + os.path.abspath(png),
+                 "file://" + os.path.abspath(html.split("#")[0]) + fragment(html))
     assert out.returncode == 0 and os.path.exists(png), out.stderr[-2000:]
     return png
 
@@ -158,6 +175,18 @@ def test_the_default_task_with_its_plan(tmp_path):
     assert int(a["dr"]) > 0 and int(a["dc"]) > 0
     png = screenshot(html, "default")
     assert coloured_fraction(png, 320) > 0.05
+    # A state, a node and an orientation chosen through the page's address
+    # (the panel's handlers run): the node's arrows, from above.
+    node = p["uncovered"][0] if p["uncovered"] else p["nodes"][0]
+    node_id = node["node"] if "node" in node else node["id"]
+    state = node["candidates"][0]
+    chosen = html + "#view=top&state=%d&node=%d&phi=-10" % (state, node_id)
+    b = body_attributes(chosen)
+    assert b.get("errors") == "0" and b.get("ready") == "1", b
+    assert b["state"] == str(state) and b["node"] == str(node_id) and b["view"] == "top"
+    assert abs(float(b["slice"]) + 10) < 1e-9
+    # The node's arrows at its candidates: the blocked node's colour, #ff6040.
+    assert pixels_near(screenshot(chosen, "default_node"), 320, (0xFF, 0x60, 0x40)) > 50
 
 
 def test_a_bad_plan_file_is_refused_and_nothing_is_written(tmp_path):
