@@ -43,13 +43,16 @@ std::string three_directory() {
   return dir != nullptr && *dir != '\0' ? dir : "/usr/share/javascript/three";
 }
 
-std::string view_html(const nlohmann::json& scene, const std::string& three_dir) {
-  const std::string three = read_asset(three_dir + "/build/three.min.js");
-  const std::string orbit = read_asset(three_dir + "/examples/js/controls/OrbitControls.js");
+ViewerAssets viewer_assets(const std::string& three_dir) {
+  return {read_asset(three_dir + "/build/three.min.js"),
+          read_asset(three_dir + "/examples/js/controls/OrbitControls.js")};
+}
+
+std::string view_html(const nlohmann::json& scene, const ViewerAssets& assets) {
   std::string page = view_page_template();
   // The scene last: its text is the largest and holds no mark.
-  put(page, "/*FINEPLAN_THREE*/", script_safe(three));
-  put(page, "/*FINEPLAN_ORBIT*/", script_safe(orbit));
+  put(page, "/*FINEPLAN_THREE*/", script_safe(assets.three));
+  put(page, "/*FINEPLAN_ORBIT*/", script_safe(assets.orbit));
   put(page, "/*FINEPLAN_SCENE*/", script_safe(scene.dump()));
   return page;
 }

@@ -20,7 +20,14 @@ struct ViewerAssetsMissing : std::runtime_error {
 // examples/js/controls/OrbitControls.js under it).
 std::string three_directory();
 
-// The page for the scene; throws ViewerAssetsMissing.
-std::string view_html(const nlohmann::json& scene, const std::string& three_dir);
+// three.js and its OrbitControls, read from three_dir (three_directory());
+// throws ViewerAssetsMissing.
+struct ViewerAssets {
+  std::string three, orbit;
+};
+ViewerAssets viewer_assets(const std::string& three_dir);
+
+// The page for the scene.
+std::string view_html(const nlohmann::json& scene, const ViewerAssets& assets);
 
 }  // namespace fineplan

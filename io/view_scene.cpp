@@ -178,22 +178,26 @@ class SceneBuilder {
     return out;
   }
 
+  // Every slice vertex of cell c at orientation t, on its C-edge curve.
+  std::vector<XY> vertices_at(std::size_t c, const Rational& t) const {
+    std::vector<XY> out;
+    for (const CEdgeCurve& curve : topo_.states.cell_vertex_curve[c])
+      out.push_back(on_curve(curve, t));
+    return out;
+  }
+
   void cells() {
     for (std::size_t c = 0; c < frames_.size(); ++c) {
       const CellFrame& f = frames_[c];
       const std::vector<double> phis = cell_samples(f);
-      const auto& curves = topo_.states.cell_vertex_curve[c];
-      // Every vertex at every sample orientation.
-      std::vector<std::vector<XY>> at(curves.size());
-      std::vector<Rational> ts;
-      for (double phi : phis) ts.push_back(t_at(phi));
-      for (std::size_t j = 0; j < curves.size(); ++j)
-        for (const Rational& t : ts) at[j].push_back(on_curve(curves[j], t));
+      // Every vertex at every sample orientation: at[k][j].
+      std::vector<std::vector<XY>> at;
+      for (double phi : phis) at.push_back(vertices_at(c, t_at(phi)));
       // C-edges: each vertex's curve.
-      for (std::size_t j = 0; j < curves.size(); ++j) {
+      for (std::size_t j = 0; j < topo_.states.cell_vertex_curve[c].size(); ++j) {
         nlohmann::json pts = nlohmann::json::array();
         for (std::size_t k = 0; k < phis.size(); ++k)
-          if (at[j][k].valid()) pts.push_back(triple(at[j][k], q_of(phis[k])));
+          if (at[k][j].valid()) pts.push_back(triple(at[k][j], q_of(phis[k])));
         if (pts.size() >= 2)
           curves_.push_back({{"state", topo_.states.cell_vertex_state[c][j]}, {"points", pts}});
       }
@@ -203,10 +207,10 @@ class SceneBuilder {
         if (a < 0 || b < 0) continue;
         const auto s = static_cast<std::size_t>(topo_.states.cell_edge_state[c][j]);
         for (std::size_t k = 0; k + 1 < phis.size(); ++k) {
-          const XY& a0 = at[static_cast<std::size_t>(a)][k];
-          const XY& b0 = at[static_cast<std::size_t>(b)][k];
-          const XY& a1 = at[static_cast<std::size_t>(a)][k + 1];
-          const XY& b1 = at[static_cast<std::size_t>(b)][k + 1];
+          const XY& a0 = at[k][static_cast<std::size_t>(a)];
+          const XY& b0 = at[k][static_cast<std::size_t>(b)];
+          const XY& a1 = at[k + 1][static_cast<std::size_t>(a)];
+          const XY& b1 = at[k + 1][static_cast<std::size_t>(b)];
           if (!a0.valid() || !b0.valid() || !a1.valid() || !b1.valid()) continue;
           quad(s, {a0, b0, b1, a1},
                {q_of(phis[k]), q_of(phis[k]), q_of(phis[k + 1]), q_of(phis[k + 1])});
@@ -297,11 +301,8 @@ class SceneBuilder {
       for (double nudge : {1e-7, -1e-7, 1e-4, -1e-4})
         if (c < 0) c = cell_of(at = phi + nudge);
       if (c < 0) continue;
-      const Rational t = t_at(at);
       const auto cc = static_cast<std::size_t>(c);
-      const auto& curves = topo_.states.cell_vertex_curve[cc];
-      std::vector<XY> v;
-      for (const CEdgeCurve& cv : curves) v.push_back(on_curve(cv, t));
+      const std::vector<XY> v = vertices_at(cc, t_at(at));
       nlohmann::json segs = nlohmann::json::array();
       for (std::size_t j = 0; j < frames_[cc].edge_ends.size(); ++j) {
         const auto [a, b] = frames_[cc].edge_ends[j];
@@ -385,14 +386,10 @@ class SceneBuilder {
     return {{"state", s}, {"dr", dr}, {"dc", dc}};
   }
 
+  // A plan file's exact number (a string, INTERFACE §3) in double.
   static double number_of(const nlohmann::json& j) {
-    if (j.is_number()) return j.get<double>();
-    if (j.is_string()) {
-      const auto r = parse_rational(j.get<std::string>());
-      if (r) return r->get_d();
-    }
-    if (j.is_object() && j.contains("decimal")) return number_of(j["decimal"]);
-    return kNaN;
+    const auto r = j.is_string() ? parse_rational(j.get<std::string>()) : std::nullopt;
+    return r ? r->get_d() : kNaN;
   }
 
   static nlohmann::json vec_of(const nlohmann::json& j) {

@@ -147,10 +147,9 @@ TEST(ViewScene, EveryStateIsDrawnAndThePageIsWhole) {
   for (const char* part : {"surfaces", "curves", "points", "event_segments"})
     for (const auto& e : f.scene[part]) drawn.insert(e["state"].get<int>());
   EXPECT_EQ(drawn.size(), f.topo.states.states.size());
-  const std::string dir = three_directory();
   std::string page;
   try {
-    page = view_html(f.scene, dir);
+    page = view_html(f.scene, viewer_assets(three_directory()));
   } catch (const ViewerAssetsMissing& e) {
     FAIL() << e.what();
   }
@@ -162,7 +161,7 @@ TEST(ViewScene, EveryStateIsDrawnAndThePageIsWhole) {
        at = page.find("</script>", at + 1))
     ++scripts;
   EXPECT_EQ(scripts, 5U);
-  EXPECT_THROW((void)view_html(f.scene, "/nonexistent"), ViewerAssetsMissing);
+  EXPECT_THROW((void)viewer_assets("/nonexistent"), ViewerAssetsMissing);
 }
 
 }  // namespace

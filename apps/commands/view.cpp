@@ -32,9 +32,10 @@ class View final : public Command {
     task_.declare(sub);
     sub.add_option("--plan", plan_path_, "a plan file (fineplan plan --json) to draw");
     sub.add_option("--html", html_, "write the page here (default: fineplan-view.html)");
-    sub.add_option("--state", state_,
-                   "the state whose DR and DC are drawn (default: the goal's state; -1: none)")
-        ->check(CLI::Range(-1, 1000000));
+    state_option_ =
+        sub.add_option("--state", state_,
+                       "the state whose DR and DC are drawn (default: the goal's state; -1: none)")
+            ->check(CLI::Range(-1, 1000000));
     sub.add_option("--step", step_,
                    "the orientation step of the surfaces and slices, degrees (default 1)")
         ->check(CLI::Range(0.05, 30.0));
@@ -47,7 +48,13 @@ class View final : public Command {
     out.file(html_, "--html");
     nlohmann::json plan;
     if (!plan_path_.empty()) (void)read_plan_file(plan_path_, &plan);
-    const std::string three_dir = three_directory();
+    // three.js first: a missing package is refused before the work.
+    ViewerAssets assets;
+    try {
+      assets = viewer_assets(three_directory());
+    } catch (const ViewerAssetsMissing& e) {
+      throw UsageError(e.what());
+    }
     ContactModel model = load_model(task_.path);
     Engine engine(model);
     // DR and DC need both envelopes (whose run holds the topology); without a
@@ -70,11 +77,7 @@ class View final : public Command {
     options.plan = plan_path_.empty() ? nullptr : &plan;
     set_activity("sampling the contact space of " + task_.path + " for the page");
     const nlohmann::json scene = view_scene(model, topo, options);
-    try {
-      out.put(html_, view_html(scene, three_dir));
-    } catch (const ViewerAssetsMissing& e) {
-      throw UsageError(e.what());
-    }
+    out.put(html_, view_html(scene, assets));
     out.commit();
     const auto& c = scene["counts"];
     std::cerr << "wrote: " << html_ << " (" << c["states"] << " states, " << c["triangles"]
@@ -88,12 +91,12 @@ class View final : public Command {
   }
 
  private:
-  bool state_given() const { return state_ != kUnset; }
+  bool state_given() const { return state_option_->count() > 0; }
 
-  static constexpr int kUnset = -1000;
   TaskArg task_;
   std::string plan_path_, html_;
-  int state_ = kUnset;
+  int state_ = -1;
+  CLI::Option* state_option_ = nullptr;
   double step_ = 1;
   TimeoutArg timeout_;
 };
