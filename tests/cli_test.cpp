@@ -22,6 +22,7 @@
 #include <string>
 #include <thread>
 
+#include "tests/support/files.h"
 #include "tests/support/sanitized.h"
 #include "tests/support/shell.h"
 
@@ -46,11 +47,10 @@ fs::path temp_dir() {
   return d;
 }
 
+using fineplan::testing_support::read_text;
+
 std::string read_default_task() {
-  std::ifstream in(fs::path(FINEPLAN_EXAMPLES) / "block_corner.yaml");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return read_text(fs::path(FINEPLAN_EXAMPLES) / "block_corner.yaml");
 }
 
 void write(const fs::path& p, const std::string& text) {
@@ -151,8 +151,7 @@ TEST(Cli, SliceWritesJsonAndSvg) {
     EXPECT_EQ(v["at"].size(), 2u);
     EXPECT_GE(v["contacts"].size(), 2u);  // a point between edges has more contacts
   }
-  std::ifstream s(svg);
-  std::string text((std::istreambuf_iterator<char>(s)), {});
+  const std::string text = read_text(svg);
   EXPECT_NE(text.find("<svg"), std::string::npos);
   EXPECT_NE(text.find("</svg>"), std::string::npos);
   fs::remove_all(d);
@@ -208,8 +207,7 @@ TEST(Cli, CspaceWritesJsonSlicesAndGNom) {
   EXPECT_TRUE(goal) << "the goal C-vertex (50, 25, 0)";
   for (const auto& a : j["adjacency"]) EXPECT_LT(a[0].get<int>(), a[1].get<int>());
   EXPECT_EQ(files_in(svg), cells + events);
-  std::ifstream g(dot);
-  std::string text((std::istreambuf_iterator<char>(g)), {});
+  const std::string text = read_text(dot);
   EXPECT_NE(text.find("graph GNom"), std::string::npos);
   EXPECT_TRUE(fs::exists(d / "g.svg")) << "Graphviz draws G-Nom";
   fs::remove_all(d);
@@ -246,11 +244,14 @@ TEST(Cli, CspaceOfARefusedTaskWritesNothing) {
 }
 
 TEST(Cli, StatesListsEveryPrimaryStateWithItsNominalReactionCones) {
+  // One run of the states (minutes under the sanitizers): the JSON in a
+  // file, the table on standard output.
+  fs::path d = temp_dir();
   Outcome c = run_json("fineplan", "cspace default");
-  Outcome r = run_json("fineplan", "states default");
+  Outcome table = run("fineplan", "states default --json " + (d / "states.json").string());
   ASSERT_EQ(c.status, 0) << c.out;
-  ASSERT_EQ(r.status, 0) << r.out;
-  auto topo = nlohmann::json::parse(c.out), j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(table.status, 0) << table.out;
+  auto topo = nlohmann::json::parse(c.out), j = nlohmann::json::parse(read_text(d / "states.json"));
   EXPECT_EQ(j["frame"], "gripper");
   // The primary states first, then the complementary ones (STATES.md S2),
   // ids continuing.
@@ -308,11 +309,9 @@ TEST(Cli, StatesListsEveryPrimaryStateWithItsNominalReactionCones) {
     if (p["nominal"].get<bool>()) nominal.insert(std::minmax(lo, up));
   }
   EXPECT_EQ(nominal, adjacency);
-  Outcome table = run("fineplan", "states default --json /dev/null");
   EXPECT_NE(table.out.find("DGr_n"), std::string::npos) << table.out;
   EXPECT_NE(table.out.find("complementary states"), std::string::npos) << table.out;
   EXPECT_NE(table.out.find("possibly contiguous pairs"), std::string::npos) << table.out;
-  fs::path d = temp_dir();
   write(d / "bad.yaml", kClockwise);
   Outcome bad =
       run("fineplan", "states " + (d / "bad.yaml").string() + " --json " + (d / "s.json").string());
@@ -329,7 +328,7 @@ TEST(Cli, EstimateAtTheGoalAndInABatch) {
   const auto goal_state = nlohmann::json::parse(goal.out)["state"];
   Outcome push = run_json("fineplan", "estimate default 50 25 0 3 5 0");
   ASSERT_EQ(push.status, 0) << push.out;
-  auto j = nlohmann::json::parse(push.out);
+  const auto j = nlohmann::json::parse(push.out);
   EXPECT_TRUE(j["significant"].get<bool>());
   EXPECT_FALSE(j["free_possible"].get<bool>());
   // The primary states first, then the complementary ones (ids after the
@@ -344,12 +343,9 @@ TEST(Cli, EstimateAtTheGoalAndInABatch) {
   }
   EXPECT_TRUE(found) << push.out;
   EXPECT_TRUE(complementary) << push.out;
-  auto pull = nlohmann::json::parse(run_json("fineplan", "estimate default 50 25 0 0 -5 0").out);
-  EXPECT_TRUE(pull["candidates"].empty()) << pull;
-  auto none = nlohmann::json::parse(run_json("fineplan", "estimate default 50 25 0 0 0 0").out);
-  EXPECT_FALSE(none["significant"].get<bool>());
-  EXPECT_TRUE(none["free_possible"].get<bool>());
-  // --batch: the same lines as separate runs, the model built once.
+  // --batch: one line a query, the model built once (each run builds it, which
+  // takes minutes under the sanitizers, so the other queries are asked here
+  // only); its first line is the separate run's answer.
   fs::path d = temp_dir();
   write(d / "q.txt", "50 25 0 3 5 0\n# a comment\n50 25 0 0 -5 0\n50 25 0 0 0 0\n");
   Outcome batch = run_json("fineplan", "estimate default --batch " + (d / "q.txt").string());
@@ -360,8 +356,10 @@ TEST(Cli, EstimateAtTheGoalAndInABatch) {
   std::getline(lines, b);
   std::getline(lines, c);
   EXPECT_EQ(nlohmann::json::parse(a), j);
-  EXPECT_EQ(nlohmann::json::parse(b), pull);
-  EXPECT_EQ(nlohmann::json::parse(c), none);
+  const auto pull = nlohmann::json::parse(b), none = nlohmann::json::parse(c);
+  EXPECT_TRUE(pull["candidates"].empty()) << pull;
+  EXPECT_FALSE(none["significant"].get<bool>());
+  EXPECT_TRUE(none["free_possible"].get<bool>());
   Outcome bad = run("fineplan", "estimate default 50 25 0 0 5 1x");
   EXPECT_EQ(bad.status, 2) << bad.out;
   EXPECT_NE(bad.out.find("TAU"), std::string::npos) << bad.out;
@@ -718,11 +716,6 @@ TEST(Cli, MotionFineAndGross) {
 }
 
 // ---- Outputs written whole or not at all (reliability, item 3) ----
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
 
 // The names in `dir` that are fineplan's temporaries.
 std::vector<std::string> temporaries_in(const fs::path& dir) {

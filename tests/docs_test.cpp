@@ -23,18 +23,14 @@
 
 #include "io/task_yaml.h"
 #include "kernel/task.h"
+#include "tests/support/files.h"
 #include "tests/support/shell.h"
 
 namespace fineplan {
 namespace {
 
 std::string read_doc(const std::string& name = "task-file.md") {
-  const std::string path = testing_support::source_dir() + "/docs/" + name;
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return testing_support::read_text(testing_support::source_dir() + "/docs/" + name);
 }
 
 // The first cell of every table row that starts with a key in backquotes.

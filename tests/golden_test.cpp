@@ -28,6 +28,7 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/files.h"
 #include "tests/support/fixtures.h"
 
 namespace {
@@ -61,12 +62,7 @@ int run(const std::string& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using fineplan::testing_support::read_text;
 
 using Sections = std::map<std::string, std::string>;
 
@@ -171,15 +167,15 @@ TEST_P(Golden, CspaceAndUncertaintyOutputsAreUnchanged) {
   ASSERT_EQ(run("uncertainty " + task + " --json " + (dir / "uncertainty.json").string() +
                 " --svg " + (dir / "uncertainty").string() + " --at 0 0 0"),
             0);
-  const std::string cspace = read(dir / "cspace.json");
+  const std::string cspace = read_text(dir / "cspace.json");
   Sections got = cspace_sections(cspace);
   add_pictures(got, "cspace", dir / "cspace");
-  for (auto& [k, v] : uncertainty_sections(read(dir / "uncertainty.json"))) got[k] = v;
+  for (auto& [k, v] : uncertainty_sections(read_text(dir / "uncertainty.json"))) got[k] = v;
   add_pictures(got, "uncertainty", dir / "uncertainty");
 
   // Deterministic: the same command again prints the same bytes.
   ASSERT_EQ(run("cspace " + task + " --json " + (dir / "again.json").string()), 0);
-  EXPECT_EQ(read(dir / "again.json"), cspace) << "cspace output differs between two runs";
+  EXPECT_EQ(read_text(dir / "again.json"), cspace) << "cspace output differs between two runs";
   fs::remove_all(dir);
 
   const fs::path golden = kGolden / (f.name + ".golden");

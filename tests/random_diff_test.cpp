@@ -61,6 +61,7 @@
 #include "tests/support/answers.h"
 #include "tests/support/c_vertex_brute.h"
 #include "tests/support/contact_oracle.h"
+#include "tests/support/files.h"
 #include "tests/support/random_task.h"
 #include "tests/support/rationals.h"
 #include "tests/support/slice_oracle.h"
@@ -485,12 +486,9 @@ TEST(RandomDiff, FoundCasesThenRandomTasksAgreeWithTheReferences) {
   std::sort(files.begin(), files.end());
   std::size_t replayed = 0;
   for (const fs::path& f : files) {
-    std::ifstream in(f);
-    std::stringstream text;
-    text << in.rdbuf();
     Totals local;
-    EXPECT_TRUE(
-        run_one(f.stem().string(), text.str(), seed_of(f.stem().string()), local, budget, verbose))
+    EXPECT_TRUE(run_one(f.stem().string(), testing_support::read_text(f),
+                        seed_of(f.stem().string()), local, budget, verbose))
         << f << " is refused";
     ++replayed;
   }

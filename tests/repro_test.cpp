@@ -23,6 +23,7 @@
 #include "io/task_yaml.h"
 #include "kernel/task.h"
 #include "tests/support/contact_oracle.h"
+#include "tests/support/files.h"
 #include "tests/support/shell.h"
 
 namespace {
@@ -153,8 +154,7 @@ TEST(Repro, WindowOfMinus180To180IsTheWholeCircle) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_GT(j.at("states").size(), 64u);
-  std::ifstream file(task("window_full"));
-  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const std::string text = fineplan::testing_support::read_text(task("window_full"));
   const fs::path no_window = fs::temp_directory_path() / "fineplan_repro_nowindow.yaml";
   {
     std::string without;
