@@ -261,7 +261,8 @@ TEST(FloatBuild, OutcomesAgreeWithTheExactOnesOrAreCounted) {
 TEST(FloatBuild, TriangleLabelsAgreeWithTheExactOnesOrAreCounted) {
   // OperatorModel::triangle_outcomes_float (the labels of `fineplan-float
   // plan`) against triangle_outcomes on every state of the default task, on
-  // the triangles of depth 2 (1 under the sanitizers). Disagreements are
+  // the triangles of depth 2 (1, and the goal's state and its neighbours,
+  // under the sanitizers). Disagreements are
   // counted, split into the float label missing an exact outcome (unsound)
   // and holding one more (loose). The sets are the same and only the
   // three-vertex tests run in double, so they are rare: a vertex on a facet
@@ -279,14 +280,22 @@ TEST(FloatBuild, TriangleLabelsAgreeWithTheExactOnesOrAreCounted) {
     return (!o.self || in.self) && (!o.free || in.free) &&
            std::includes(in.states.begin(), in.states.end(), o.states.begin(), o.states.end());
   };
-  for (int s = 0; s < ops.size(); ++s)
+  std::vector<int> ids;
+#ifdef FINEPLAN_SANITIZED
+  // The goal state and its contiguous states only (minutes under ASan).
+  ids.push_back(d.goal);
+  for (int n : d.topo.states.graph.neighbours(d.goal)) ids.push_back(n);
+#else
+  for (int s = 0; s < ops.size(); ++s) ids.push_back(s);
+#endif
+  for (int s : ids)
     for (const auto& tri : tris) {
       const Outcomes e = triangle_outcomes(ops, s, tri), f = ops.triangle_outcomes_float(s, tri);
       ++labels;
       if (!has(e, f)) ++missing;
       if (!has(f, e)) ++extra;
     }
-  std::cout << "[ float    ] triangle labels of " << ops.size() << " states at depth " << depth
+  std::cout << "[ float    ] triangle labels of " << ids.size() << " states at depth " << depth
             << ": " << labels << " labels; the float build misses an exact outcome in " << missing
             << " and adds one in " << extra << "\n";
   RecordProperty("labels", static_cast<int>(labels));
@@ -297,25 +306,6 @@ TEST(FloatBuild, TriangleLabelsAgreeWithTheExactOnesOrAreCounted) {
 
 // ---------------------------------------------------------------------------
 // Deviated worlds.
-
-struct RealContacts {
-  std::vector<Vec3> normals;            // W_h(n) = the C-surface gradients, world
-  std::vector<std::array<Vec3, 2>> fc;  // the friction cones' edges, world
-};
-
-RealContacts real_contacts(const ContactModel& real, const std::vector<int>& ids,
-                           const testing_support::RealDraw& d, const Rational& mu,
-                           const Rational& rho) {
-  RealContacts out;
-  for (int id : ids) {
-    const FrictionCone fc = friction_cone(
-        contact_frame(real, real.contacts()[static_cast<std::size_t>(id)], d.x, d.y, d.phi), mu,
-        rho);
-    out.normals.push_back(fc.normal);
-    out.fc.push_back(fc.edges);
-  }
-  return out;
-}
 
 // P_T t for T = the orthogonal complement of span(kept): by Gram-Schmidt
 // (exact), the independent check of the cross-product generators.
@@ -406,134 +396,126 @@ TEST_P(Operators, EveryRealOutcomeIsListed) {
     ADD_FAILURE() << what << ": real contacts" << names << " at (" << to_string(d.x) << ", "
                   << to_string(d.y) << ", t=" << d.phi.t_string() << "), t = " << to_string(t);
   };
-  // kWorlds valid worlds (deviated static objects that overlap are not one:
-  // touching_statics loses most draws), of at most 20 kWorlds tries.
-  int worlds = 0;
-  for (int attempt = 0; worlds < kWorlds && attempt < 20 * kWorlds; ++attempt) {
-    const auto dev = draw_deviation(task, b, s, s.chance(2) ? 0 : (s.chance(2) ? 1 : -1));
-    const Task real_task = deviated_task(task, dev);
-    try {
-      validate(real_task, SourceMap{});
-    } catch (const TaskError&) {
-      continue;
-    }
-    ++worlds;
-    const ContactModel real(real_task);
-    for (int k = 0; k < kDrawsPerWorld; ++k) {
-      const auto d = testing_support::draw_real(topo, task, real, real_task, s, reach);
-      if (!d || d->real.kind != ConfigClass::Contact) continue;
-      const std::vector<int>& cb = d->real.contacts;
-      const std::vector<int> here = with_set(cb);
-      if (here.empty()) continue;  // complementary: no primary state
-      ++n.real_contacts;
-      const RealContacts rc = real_contacts(real, cb, *d, mu, rho);
-      for (int j = 0; j < kDirections; ++j) {
-        // Stay: -t a nonnegative combination of the real friction edges.
-        Vec3 r{0, 0, 0};
-        for (const auto& e : rc.fc)
-          for (const Vec3& edge : e) {
-            const Rational w = s.unit();
-            for (std::size_t i = 0; i < 3; ++i) r[i] += w * edge[i];
+  testing_support::for_each_world(
+      task, b, s, kWorlds, [&](const Task& real_task, const ContactModel& real) {
+        for (int k = 0; k < kDrawsPerWorld; ++k) {
+          const auto d = testing_support::draw_real(topo, task, real, real_task, s, reach);
+          if (!d || d->real.kind != ConfigClass::Contact) continue;
+          const std::vector<int>& cb = d->real.contacts;
+          const std::vector<int> here = with_set(cb);
+          if (here.empty()) continue;  // complementary: no primary state
+          ++n.real_contacts;
+          const testing_support::RealContacts rc =
+              testing_support::real_contacts(real, cb, *d, mu, rho);
+          for (int j = 0; j < kDirections; ++j) {
+            // Stay: -t a nonnegative combination of the real friction edges.
+            Vec3 r{0, 0, 0};
+            for (const auto& e : rc.fc)
+              for (const Vec3& edge : e) {
+                const Rational w = s.unit();
+                for (std::size_t i = 0; i < 3; ++i) r[i] += w * edge[i];
+              }
+            if (sgn(dot3(r, r)) != 0) {
+              const Vec3 t = negate3(r);
+              ++n.stay;
+              bool one = false;
+              for (int id : here) one = one || ops.stays(id, t, Phase::One);
+              if (!one) miss("stay, phase 1", cb, *d, t);
+              if (auto t2 = command_for(t, p, s)) {
+                ++n.phase2;
+                bool two = false;
+                for (int id : here) two = two || ops.stays(id, *t2, Phase::Two);
+                if (!two) miss("stay, phase 2 (t2 " + to_string(*t2) + ")", cb, *d, t);
+              }
+            }
+            // A random direction: free, and the transitions of the real motion.
+            const Vec3 t{s.signed_unit() * 4 - 1 + s.unit(), s.signed_unit() * 4,
+                         s.signed_unit() * 4};
+            if (sgn(dot3(t, t)) == 0) continue;
+            const bool frees = std::all_of(rc.normals.begin(), rc.normals.end(),
+                                           [&](const Vec3& nh) { return sgn(dot3(t, nh)) > 0; });
+            if (frees) {
+              ++n.free;
+              bool one = false;
+              for (int id : here) one = one || ops.frees(id, t, Phase::One);
+              if (!one) miss("free, phase 1", cb, *d, t);
+              if (auto t2 = command_for(t, p, s)) {
+                ++n.phase2;
+                bool two = false;
+                for (int id : here) two = two || ops.frees(id, *t2, Phase::Two);
+                if (!two) miss("free, phase 2", cb, *d, *t2);
+              }
+            }
+            // Transitions between this contact set (upper) and every smaller one
+            // of a primary state (lower), with the real normals.
+            for (const PrimaryState& lower : topo.states.states) {
+              const std::vector<int>& kc = lower.contacts;
+              auto in = [](const std::vector<int>& v, int x) {
+                return std::find(v.begin(), v.end(), x) != v.end();
+              };
+              if (kc.size() >= cb.size() ||
+                  !std::all_of(kc.begin(), kc.end(), [&](int x) { return in(cb, x); }))
+                continue;
+              std::vector<Vec3> kept, made, ending;
+              for (std::size_t i = 0; i < cb.size(); ++i) {
+                (in(kc, cb[i]) ? kept : made).push_back(rc.normals[i]);
+                if (!in(kc, cb[i])) continue;
+                if (auto w = toward_end(real.contacts()[static_cast<std::size_t>(cb[i])], *d, rho))
+                  ending.push_back(*w);
+              }
+              const Vec3 pt = project(t, kept);
+              bool approach = false, leave = false;
+              if (ending.empty()) {
+                approach = std::any_of(made.begin(), made.end(),
+                                       [&](const Vec3& nh) { return sgn(dot3(pt, nh)) < 0; });
+                leave = std::all_of(made.begin(), made.end(),
+                                    [&](const Vec3& nh) { return sgn(dot3(pt, nh)) > 0; });
+              } else {
+                // A kept contact at an end of its edge (a vertex on a vertex):
+                // the motion comes from the lower set only if every such point
+                // was inside its edge just before (moving toward its end), and
+                // goes to it only if every one moves back inside. To first
+                // order, strictly (a zero rate decides nothing).
+                approach = std::all_of(ending.begin(), ending.end(),
+                                       [&](const Vec3& w) { return sgn(dot3(pt, w)) > 0; });
+                leave = std::all_of(ending.begin(), ending.end(),
+                                    [&](const Vec3& w) { return sgn(dot3(pt, w)) < 0; });
+                ++n.along;
+              }
+              auto listed = [&](int from, const std::vector<int>& to_states, const Vec3& dir,
+                                Phase phase) {
+                for (const Transition& tr : ops.state(from).transitions)
+                  if (std::find(to_states.begin(), to_states.end(), tr.to) != to_states.end() &&
+                      ops.moves(tr, dir, phase))
+                    return true;
+                return false;
+              };
+              const std::vector<int> lowers = with_set(kc);
+              if (approach) {
+                ++n.approach;
+                bool one = false;
+                for (int id : lowers) one = one || listed(id, here, t, Phase::One);
+                if (!one)
+                  miss("approach from " + std::to_string(lower.id) + ", phase 1", cb, *d, t);
+              }
+              if (leave) {
+                ++n.leave;
+                bool one = false;
+                for (int id : here) one = one || listed(id, lowers, t, Phase::One);
+                if (!one) miss("leave to " + std::to_string(lower.id) + ", phase 1", cb, *d, t);
+              }
+            }
           }
-        if (sgn(dot3(r, r)) != 0) {
-          const Vec3 t = negate3(r);
-          ++n.stay;
-          bool one = false;
-          for (int id : here) one = one || ops.stays(id, t, Phase::One);
-          if (!one) miss("stay, phase 1", cb, *d, t);
-          if (auto t2 = command_for(t, p, s)) {
-            ++n.phase2;
+          // Phase 2 of a real free motion from a velocity of the ellipsoid.
+          if (auto v = velocity_of({Rational(1), Rational(0), Rational(0)}, p, s)) {
+            const bool frees = std::all_of(rc.normals.begin(), rc.normals.end(),
+                                           [&](const Vec3& nh) { return sgn(dot3(*v, nh)) > 0; });
             bool two = false;
-            for (int id : here) two = two || ops.stays(id, *t2, Phase::Two);
-            if (!two) miss("stay, phase 2 (t2 " + to_string(*t2) + ")", cb, *d, t);
+            for (int id : here) two = two || ops.frees(id, {Rational(1), 0, 0}, Phase::Two);
+            if (frees && !two) miss("free (velocity of E(t)), phase 2", cb, *d, *v);
           }
         }
-        // A random direction: free, and the transitions of the real motion.
-        const Vec3 t{s.signed_unit() * 4 - 1 + s.unit(), s.signed_unit() * 4, s.signed_unit() * 4};
-        if (sgn(dot3(t, t)) == 0) continue;
-        const bool frees = std::all_of(rc.normals.begin(), rc.normals.end(),
-                                       [&](const Vec3& nh) { return sgn(dot3(t, nh)) > 0; });
-        if (frees) {
-          ++n.free;
-          bool one = false;
-          for (int id : here) one = one || ops.frees(id, t, Phase::One);
-          if (!one) miss("free, phase 1", cb, *d, t);
-          if (auto t2 = command_for(t, p, s)) {
-            ++n.phase2;
-            bool two = false;
-            for (int id : here) two = two || ops.frees(id, *t2, Phase::Two);
-            if (!two) miss("free, phase 2", cb, *d, *t2);
-          }
-        }
-        // Transitions between this contact set (upper) and every smaller one
-        // of a primary state (lower), with the real normals.
-        for (const PrimaryState& lower : topo.states.states) {
-          const std::vector<int>& kc = lower.contacts;
-          auto in = [](const std::vector<int>& v, int x) {
-            return std::find(v.begin(), v.end(), x) != v.end();
-          };
-          if (kc.size() >= cb.size() ||
-              !std::all_of(kc.begin(), kc.end(), [&](int x) { return in(cb, x); }))
-            continue;
-          std::vector<Vec3> kept, made, ending;
-          for (std::size_t i = 0; i < cb.size(); ++i) {
-            (in(kc, cb[i]) ? kept : made).push_back(rc.normals[i]);
-            if (!in(kc, cb[i])) continue;
-            if (auto w = toward_end(real.contacts()[static_cast<std::size_t>(cb[i])], *d, rho))
-              ending.push_back(*w);
-          }
-          const Vec3 pt = project(t, kept);
-          bool approach = false, leave = false;
-          if (ending.empty()) {
-            approach = std::any_of(made.begin(), made.end(),
-                                   [&](const Vec3& nh) { return sgn(dot3(pt, nh)) < 0; });
-            leave = std::all_of(made.begin(), made.end(),
-                                [&](const Vec3& nh) { return sgn(dot3(pt, nh)) > 0; });
-          } else {
-            // A kept contact at an end of its edge (a vertex on a vertex):
-            // the motion comes from the lower set only if every such point
-            // was inside its edge just before (moving toward its end), and
-            // goes to it only if every one moves back inside. To first
-            // order, strictly (a zero rate decides nothing).
-            approach = std::all_of(ending.begin(), ending.end(),
-                                   [&](const Vec3& w) { return sgn(dot3(pt, w)) > 0; });
-            leave = std::all_of(ending.begin(), ending.end(),
-                                [&](const Vec3& w) { return sgn(dot3(pt, w)) < 0; });
-            ++n.along;
-          }
-          auto listed = [&](int from, const std::vector<int>& to_states, const Vec3& dir,
-                            Phase phase) {
-            for (const Transition& tr : ops.state(from).transitions)
-              if (std::find(to_states.begin(), to_states.end(), tr.to) != to_states.end() &&
-                  ops.moves(tr, dir, phase))
-                return true;
-            return false;
-          };
-          const std::vector<int> lowers = with_set(kc);
-          if (approach) {
-            ++n.approach;
-            bool one = false;
-            for (int id : lowers) one = one || listed(id, here, t, Phase::One);
-            if (!one) miss("approach from " + std::to_string(lower.id) + ", phase 1", cb, *d, t);
-          }
-          if (leave) {
-            ++n.leave;
-            bool one = false;
-            for (int id : here) one = one || listed(id, lowers, t, Phase::One);
-            if (!one) miss("leave to " + std::to_string(lower.id) + ", phase 1", cb, *d, t);
-          }
-        }
-      }
-      // Phase 2 of a real free motion from a velocity of the ellipsoid.
-      if (auto v = velocity_of({Rational(1), Rational(0), Rational(0)}, p, s)) {
-        const bool frees = std::all_of(rc.normals.begin(), rc.normals.end(),
-                                       [&](const Vec3& nh) { return sgn(dot3(*v, nh)) > 0; });
-        bool two = false;
-        for (int id : here) two = two || ops.frees(id, {Rational(1), 0, 0}, Phase::Two);
-        if (frees && !two) miss("free (velocity of E(t)), phase 2", cb, *d, *v);
-      }
-    }
-  }
+      });
   const OperatorModel::Stats& built = ops.stats();
   std::cout << "[ operators] " << GetParam().name << ": " << built.pieces << " pieces, "
             << built.transitions << " transitions (" << built.degenerate << " degenerate); "
