@@ -5,12 +5,17 @@
 // in the real (deviated) world.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <optional>
+#include <vector>
 
 #include "cspace/classify.h"
 #include "cspace/policy.h"
 #include "cspace/topology.h"
+#include "kernel/task_validate.h"
 #include "states/reaction.h"
+#include "states/wrench.h"
 #include "tests/support/deviated_world.h"
 
 namespace fineplan::testing_support {
@@ -73,6 +78,48 @@ inline std::optional<RealDraw> draw_real(const Topology& topo, const Task& task,
   d.y = p.y;
   d.real = classify<ExactPolicy>(real, p.x, p.y, d.phi);
   return d;
+}
+
+// Up to `worlds` valid deviated worlds of `task` (deviated static objects that
+// overlap are not one: touching_statics loses most draws), of at most 20
+// draws each: f(real_task, real_model) for every one; how many there were.
+template <class F>
+int for_each_world(const Task& task, const DeviationBounds& b, Sampler& s, int worlds, F&& f) {
+  int n = 0;
+  for (int attempt = 0; n < worlds && attempt < 20 * worlds; ++attempt) {
+    const Deviation dev = draw_deviation(task, b, s, s.chance(2) ? 0 : (s.chance(2) ? 1 : -1));
+    const Task real_task = deviated_task(task, dev);
+    try {
+      validate(real_task, SourceMap{});
+    } catch (const TaskError&) {
+      continue;
+    }
+    ++n;
+    const ContactModel real(real_task);
+    f(real_task, real);
+  }
+  return n;
+}
+
+// The real C-surface normals and friction cones of the contacts `ids` at a
+// draw, world frame (states/wrench.h at the real configuration of the real
+// model): what the bounds over deviations must hold.
+struct RealContacts {
+  std::vector<Vec3> normals;            // W_h(n) = the C-surface gradients, world
+  std::vector<std::array<Vec3, 2>> fc;  // the friction cones' edges, world
+};
+
+inline RealContacts real_contacts(const ContactModel& real, const std::vector<int>& ids,
+                                  const RealDraw& d, const Rational& mu, const Rational& rho) {
+  RealContacts out;
+  for (int id : ids) {
+    const FrictionCone fc = friction_cone(
+        contact_frame(real, real.contacts()[static_cast<std::size_t>(id)], d.x, d.y, d.phi), mu,
+        rho);
+    out.normals.push_back(fc.normal);
+    out.fc.push_back(fc.edges);
+  }
+  return out;
 }
 
 }  // namespace fineplan::testing_support
