@@ -301,7 +301,7 @@ TEST(FloatBuild, TriangleLabelsAgreeWithTheExactOnesOrAreCounted) {
   RecordProperty("labels", static_cast<int>(labels));
   RecordProperty("missing", static_cast<int>(missing));
   RecordProperty("extra", static_cast<int>(extra));
-  EXPECT_EQ(labels, static_cast<long>(ops.size()) * static_cast<long>(tris.size()));
+  EXPECT_EQ(labels, static_cast<long>(ids.size()) * static_cast<long>(tris.size()));
 }
 
 // ---------------------------------------------------------------------------
