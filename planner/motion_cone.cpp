@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <numeric>
 #include <vector>
 
 namespace fineplan {
@@ -23,6 +24,12 @@ Vec3 scaled(const Vec3& v, const Rational& k) {
   return {v[0] * k, v[1] * k, v[2] * k};
 }
 
+Vec3 plus(const Vec3& a, const Vec3& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+
+const Vec3 kZero{Rational(0), Rational(0), Rational(0)};
+
 // l with <l, g> > 0 on every vector of `all`: the sum of the contacts'
 // normal generators (the C-surfaces' normal, so that the scaled reactions
 // are of one size and Lambda is tight), else the sum of the reaction cone's
@@ -31,10 +38,7 @@ std::optional<Vec3> positive_functional(const Cone& reaction,
                                         const std::vector<std::vector<Vec3>>& normals,
                                         const std::vector<Vec3>& all) {
   auto sum = [](const std::vector<Vec3>& vs) {
-    Vec3 s{Rational(0), Rational(0), Rational(0)};
-    for (const Vec3& a : vs)
-      for (Index i = 0; i < 3; ++i) s[i] += a[i];
-    return s;
+    return std::accumulate(vs.begin(), vs.end(), kZero, plus);
   };
   std::vector<Vec3> every_normal;
   for (const std::vector<Vec3>& n : normals)
@@ -55,11 +59,11 @@ std::vector<Vec3> normalized(const std::vector<Vec3>& vs, const Vec3& l) {
 // The vertices' sums, one vertex of each set of `sets` (the vertices of the
 // Minkowski sum are among them).
 std::vector<Vec3> sums(const std::vector<std::vector<Vec3>>& sets) {
-  std::vector<Vec3> out{{Rational(0), Rational(0), Rational(0)}};
+  std::vector<Vec3> out{kZero};
   for (const std::vector<Vec3>& set : sets) {
     std::vector<Vec3> next;
     for (const Vec3& a : out)
-      for (const Vec3& b : set) next.push_back({a[0] + b[0], a[1] + b[1], a[2] + b[2]});
+      for (const Vec3& b : set) next.push_back(plus(a, b));
     out = std::move(next);
   }
   return out;
@@ -110,10 +114,7 @@ std::optional<Cone> motion_cone(const OperatorPiece& piece, const VelocityBox& v
   if (!lambda) return std::nullopt;
   std::vector<Vec3> gens = vc;
   for (const Vec3& c : vc)
-    for (const Vec3& h : g) {
-      const Vec3 step = scaled(h, *lambda);
-      gens.push_back({c[0] + step[0], c[1] + step[1], c[2] + step[2]});
-    }
+    for (const Vec3& h : g) gens.push_back(plus(c, scaled(h, *lambda)));
   return Cone::from_generators(gens);
 }
 

@@ -81,8 +81,9 @@ inline std::optional<RealDraw> draw_real(const Topology& topo, const Task& task,
 }
 
 // Up to `worlds` valid deviated worlds of `task` (deviated static objects that
-// overlap are not one: touching_statics loses most draws), of at most 20
-// draws each: f(real_task, real_model) for every one; how many there were.
+// overlap are not one: touching_statics loses most draws), of at most
+// 20 * worlds draws: f(real_task, real_model) for every one; how many there
+// were.
 template <class F>
 int for_each_world(const Task& task, const DeviationBounds& b, Sampler& s, int worlds, F&& f) {
   int n = 0;
