@@ -8,6 +8,8 @@
 #include <optional>
 #include <utility>
 
+#include "planner/maximal_cliques.h"
+
 namespace fineplan {
 namespace {
 
@@ -73,53 +75,10 @@ std::vector<std::vector<int>> observation_nodes(const StateModel& states,
   std::vector<char> final(at(n));
   for (int f : finals.states) final[at(f)] = 1;
   const std::vector<std::vector<char>> adj = confusability_graph(n, confusable, finals);
-  // Bron-Kerbosch with a pivot of most neighbours in P (Tomita et al. 2006).
-  std::vector<std::vector<int>> out;
-  std::vector<int> r;
-  std::function<void(std::vector<int>, std::vector<int>)> extend = [&](std::vector<int> p,
-                                                                       std::vector<int> x) {
-    if (p.empty() && x.empty()) {
-      std::vector<int> c = r;
-      std::sort(c.begin(), c.end());
-      out.push_back(std::move(c));
-      return;
-    }
-    int pivot = -1;
-    long most = -1;
-    for (const std::vector<int>* set : {&p, &x})
-      for (int u : *set) {
-        const long k =
-            std::count_if(p.begin(), p.end(), [&](int v) { return adj[at(u)][at(v)] != 0; });
-        if (k > most) {
-          most = k;
-          pivot = u;
-        }
-      }
-    const std::vector<int> todo = [&] {
-      std::vector<int> t;
-      for (int v : p)
-        if (pivot < 0 || adj[at(pivot)][at(v)] == 0) t.push_back(v);
-      return t;
-    }();
-    for (int v : todo) {
-      std::vector<int> p2, x2;
-      for (int u : p)
-        if (adj[at(v)][at(u)] != 0) p2.push_back(u);
-      for (int u : x)
-        if (adj[at(v)][at(u)] != 0) x2.push_back(u);
-      r.push_back(v);
-      extend(std::move(p2), std::move(x2));
-      r.pop_back();
-      p.erase(std::find(p.begin(), p.end(), v));
-      x.push_back(v);
-    }
-  };
   std::vector<int> all;
   for (int s = 0; s < n; ++s)
     if (final[at(s)] == 0) all.push_back(s);
-  extend(all, {});
-  std::sort(out.begin(), out.end());
-  return out;
+  return maximal_cliques(adj, all);
 }
 
 TaskPlan plan_task(const StateModel& states, const OperatorModel& ops, const Confusable& confusable,

@@ -202,15 +202,15 @@ bool certainly_penetrating(const ContactModel& model, const Envelopes& cur, cons
   return false;
 }
 
-std::vector<std::vector<std::optional<ConfigBox>>> piece_boxes(const ContactModel& model,
-                                                               const Envelopes& cur,
-                                                               const OperatorModel& ops) {
+std::vector<std::vector<std::vector<PartBox>>> piece_part_boxes(const ContactModel& model,
+                                                                const Envelopes& cur,
+                                                                const OperatorModel& ops) {
   const Rational& rho = model.task().rho;
-  std::vector<std::vector<std::optional<ConfigBox>>> out(static_cast<Index>(ops.size()));
+  std::vector<std::vector<std::vector<PartBox>>> out(static_cast<Index>(ops.size()));
   for (int id = 0; id < ops.size(); ++id) {
     const StateOperators& so = ops.state(id);
     for (const OperatorPiece& piece : so.pieces) {
-      std::optional<ConfigBox> box;
+      std::vector<PartBox> parts;
       for (const TurnRange& part : split_range(piece.range, Rational(1, 64))) {
         const std::optional<RegionBox> xy = contacts_box(model, cur, so.contacts, part);
         if (!xy || certainly_penetrating(model, cur, *xy, part)) continue;
@@ -218,11 +218,25 @@ std::vector<std::vector<std::optional<ConfigBox>>> piece_boxes(const ContactMode
         const auto q = q_bounds(part, rho);
         b.lo = {xy->xmin, xy->ymin, q[0]};
         b.hi = {xy->xmax, xy->ymax, q[1]};
-        box = box ? box_hull(*box, b) : b;
+        parts.push_back({part, std::move(b)});
       }
-      out[static_cast<Index>(id)].push_back(box);
+      out[static_cast<Index>(id)].push_back(std::move(parts));
     }
   }
+  return out;
+}
+
+std::vector<std::vector<std::optional<ConfigBox>>> piece_boxes(const ContactModel& model,
+                                                               const Envelopes& cur,
+                                                               const OperatorModel& ops) {
+  const auto parts = piece_part_boxes(model, cur, ops);
+  std::vector<std::vector<std::optional<ConfigBox>>> out(parts.size());
+  for (Index id = 0; id < parts.size(); ++id)
+    for (const std::vector<PartBox>& piece : parts[id]) {
+      std::optional<ConfigBox> box;
+      for (const PartBox& b : piece) box = box ? box_hull(*box, b.box) : b.box;
+      out[id].push_back(box);
+    }
   return out;
 }
 

@@ -56,6 +56,17 @@ std::vector<std::vector<std::optional<ConfigBox>>> piece_boxes(const ContactMode
                                                                const Envelopes& cur,
                                                                const OperatorModel& ops);
 
+// The parts behind piece_boxes: per state, per sub-piece, every part that is
+// kept (in order of orientation) with its box; a sub-piece's box is their
+// hull, and none when it has no part.
+struct PartBox {
+  TurnRange range;  // real gripper orientations
+  ConfigBox box;
+};
+std::vector<std::vector<std::vector<PartBox>>> piece_part_boxes(const ContactModel& model,
+                                                                const Envelopes& cur,
+                                                                const OperatorModel& ops);
+
 // Is every configuration with (x, y) in the box and orientation in `range`
 // inside the C-obstacle in every world the tolerances allow? Yes when some
 // vertex b of the part lies, over the box and the rotations of `range`
