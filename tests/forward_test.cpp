@@ -16,6 +16,7 @@
 
 #include "kernel/certified.h"
 #include "planner/forward.h"
+#include "tests/support/default_world.h"
 #include "tests/support/deviated_world.h"
 
 namespace fineplan {
@@ -23,6 +24,7 @@ namespace {
 
 using testing_support::Sampler;
 using Index = std::size_t;
+using testing_support::draw_in;
 
 Rational dot(const Vec3& a, const Vec3& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -74,12 +76,6 @@ ConfigBox draw_box(Sampler& s) {
     b.hi[i] = b.lo[i] + Rational(s.below(41), 4);
   }
   return b;
-}
-
-Vec3 draw_in(const ConfigBox& b, Sampler& s) {
-  Vec3 c;
-  for (Index i = 0; i < 3; ++i) c[i] = b.lo[i] + (b.hi[i] - b.lo[i]) * s.unit();
-  return c;
 }
 
 TEST(Forward, ReachBoxHoldsEveryConfigurationThePotentialAllows) {

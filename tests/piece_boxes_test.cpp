@@ -23,6 +23,7 @@
 #include "states/observation.h"
 #include "states/operators.h"
 #include "states/piece_boxes.h"
+#include "tests/support/default_world.h"
 #include "tests/support/deviated_world.h"
 #include "tests/support/sanitized.h"
 
@@ -31,12 +32,7 @@ namespace {
 
 using Index = std::size_t;
 
-struct World {
-  ContactModel model{parse_task(default_task_text(), "default")};
-  Topology topo = topology(model);
-  StateModel states{model, topo};
-  OperatorModel ops{model, topo, states.cur()};
-};
+using World = testing_support::DefaultWorld;
 
 const World& world() {
   static const World w;
