@@ -78,10 +78,10 @@ ObservationItems observation_items(const ContactModel& model, const Envelopes& c
       const std::vector<PartBox>& all = parts[s][p];
       for (Index first = 0; first < all.size(); first += static_cast<Index>(parts_per_item)) {
         const Index last = std::min(all.size(), first + static_cast<Index>(parts_per_item));
-        const std::vector<PartBox> pieces(all.begin() + static_cast<long>(first),
-                                          all.begin() + static_cast<long>(last));
-        ConfigBox hull = pieces.front().box;
-        for (const PartBox& b : pieces) hull = box_hull(hull, b.box);
+        const std::vector<PartBox> run(all.begin() + static_cast<long>(first),
+                                       all.begin() + static_cast<long>(last));
+        ConfigBox hull = run.front().box;
+        for (const PartBox& b : run) hull = box_hull(hull, b.box);
         const long kx = slab_count(hull.lo[0], hull.hi[0], slab);
         const long ky = slab_count(hull.lo[1], hull.hi[1], slab);
         for (long i = 0; i < kx; ++i)
@@ -93,7 +93,7 @@ ObservationItems observation_items(const ContactModel& model, const Envelopes& c
             cut.lo[1] = hull.lo[1] + wy * Rational(j, ky);
             cut.hi[1] = hull.lo[1] + wy * Rational(j + 1, ky);
             std::optional<ConfigBox> real;
-            for (const PartBox& b : pieces) {
+            for (const PartBox& b : run) {
               const auto c = box_intersection(b.box, cut);
               if (!c) continue;
               if (const auto k = kept(model, cur, *c, b.range, kSplits))

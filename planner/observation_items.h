@@ -10,9 +10,10 @@
 // in the slab: the hull of each part's box cut to the slab, less the
 // quarters of quarters of it that are certainly penetrating (states/
 // piece_boxes.h certainly_penetrating: the part lies inside a static object
-// there in every world). Its observed box is the real one
-// widened by the robot's sensing error: eps_pr in x and y, rho eps_phi_r (radians, certified above)
-// in q. So when the part is in the item, the observed configuration lies in the observed box.
+// there in every world). Its observed box is the real one widened by the
+// robot's sensing error: eps_pr in x and y, rho eps_phi_r (radians,
+// certified above) in q. So when the part is in the item, the observed
+// configuration lies in the observed box.
 //
 // The candidates of an observation c are the items whose observed boxes hold
 // c. Those boxes meet pairwise; conversely, axis-aligned boxes that meet

@@ -12,6 +12,7 @@
 //  - pulled up off the floor it may lose contact (blocked or dead).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -75,6 +76,34 @@ int triangle_towards(const ItemOutcomes& o, const std::array<double, 3>& d) {
   return best;
 }
 
+// The motion from the item of `state` holding c, commanded along the
+// triangle nearest d; `outcome` null (with the reason as a failure) when no
+// item holds c, when its own sub-piece is blocked there, or when it is dead.
+struct Motion {
+  int item = -1;
+  const ItemOutcome* outcome = nullptr;
+};
+Motion motion(World& w, int state, const Vec3& c, const std::array<double, 3>& d) {
+  Motion m;
+  m.item = item_at(w, state, c);
+  if (m.item < 0) {
+    ADD_FAILURE() << "no item of state " << state << " holds the configuration";
+    return m;
+  }
+  const int k = triangle_towards(w.outcomes, d);
+  if (w.outcomes.blocked(m.item, k)) {
+    ADD_FAILURE() << "item " << m.item << " is blocked on its own sub-piece";
+    return m;
+  }
+  const ItemOutcome& o = w.outcomes.of(m.item, k);
+  if (o.dead) {
+    ADD_FAILURE() << "the motion from item " << m.item << " is dead";
+    return m;
+  }
+  m.outcome = &o;
+  return m;
+}
+
 TEST(ItemOutcomes, VertexOnTheFloorTurnedUpNeverTurnsDown) {
 #ifdef FINEPLAN_SANITIZED
   GTEST_SKIP()
@@ -84,17 +113,15 @@ TEST(ItemOutcomes, VertexOnTheFloorTurnedUpNeverTurnsDown) {
   const int s18 = state_of(w, {"v1/corner.e2"});
   const int s41 = state_of(w, {"v0/corner.e2", "v1/corner.e2"});
   ASSERT_GE(s18, 0);
+  ASSERT_GE(s41, 0);
   // v1 on the floor at tan(phi/2) = -2/15 (about -15.2 deg), centre x = 70.
   const Rational t(-2, 15);
   const Rational c = (1 - t * t) / (1 + t * t), s = 2 * t / (1 + t * t);
   const Vec3 at{Rational(70), 25 * c - 50 * s, w.model.task().rho * Rational(-2653, 10000)};
-  const int item = item_at(w, s18, at);
-  ASSERT_GE(item, 0);
-  const ObservationItem& start = w.items.items[static_cast<Index>(item)];
-  const int k = triangle_towards(w.outcomes, {-1, -5, 2});
-  ASSERT_FALSE(w.outcomes.blocked(item, k));
-  const ItemOutcome& o = w.outcomes.of(item, k);
-  ASSERT_FALSE(o.dead);
+  const Motion m = motion(w, s18, at, {-1, -5, 2});
+  ASSERT_NE(m.outcome, nullptr);
+  const ObservationItem& start = w.items.items[static_cast<Index>(m.item)];
+  const ItemOutcome& o = *m.outcome;
   const Rational few_degrees = w.model.task().rho * Rational(9, 100);  // about 5 deg
   bool flush = false;
   for (const ItemReach& r : o.reached) {
@@ -108,7 +135,7 @@ TEST(ItemOutcomes, VertexOnTheFloorTurnedUpNeverTurnsDown) {
         << it.real.hi[0].get_d() << ", y from " << it.real.lo[1].get_d() << " to "
         << it.real.hi[1].get_d();
   }
-  EXPECT_TRUE(flush || s41 < 0);
+  EXPECT_TRUE(flush);
   EXPECT_FALSE(o.reached.empty());
 }
 
@@ -120,13 +147,11 @@ TEST(ItemOutcomes, FlushOnTheFloorSlidesToTheCorner) {
   World& w = world();
   const int s41 = state_of(w, {"v0/corner.e2", "v1/corner.e2"});
   ASSERT_GE(s41, 0);
-  const int item = item_at(w, s41, {Rational(140), Rational(25), Rational(0)});
-  ASSERT_GE(item, 0);
+  const Motion m = motion(w, s41, {Rational(140), Rational(25), Rational(0)}, {-1, -1, 0});
+  ASSERT_NE(m.outcome, nullptr);
+  const int item = m.item;
   const ObservationItem& start = w.items.items[static_cast<Index>(item)];
-  const int k = triangle_towards(w.outcomes, {-1, -1, 0});
-  ASSERT_FALSE(w.outcomes.blocked(item, k));
-  const ItemOutcome& o = w.outcomes.of(item, k);
-  ASSERT_FALSE(o.dead);
+  const ItemOutcome& o = *m.outcome;
   EXPECT_TRUE(o.goal);
   for (const ItemReach& r : o.reached)
     EXPECT_LE(r.part.lo[0], start.real.hi[0] + 5) << "item " << r.item << " to the right";

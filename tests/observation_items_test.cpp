@@ -126,8 +126,9 @@ TEST(ObservationItems, HoldEveryPartOfTheirSubPieceAndWidenBySensingError) {
     for (Index i = 0; i < 3; ++i) {
       EXPECT_EQ(it.observed.lo[i], it.real.lo[i] - e[i]);
       EXPECT_EQ(it.observed.hi[i], it.real.hi[i] + e[i]);
-      EXPECT_LE(it.real.hi[i] - it.real.lo[i],
-                i < 2 ? w.items.slab : it.real.hi[i] - it.real.lo[i]);
+      if (i < 2) {
+        EXPECT_LE(it.real.hi[i] - it.real.lo[i], w.items.slab);
+      }
     }
   }
   EXPECT_GT(w.items.eps_p, 0);
@@ -172,8 +173,7 @@ TEST(ObservationItemNodes, AreMaximalCliquesWithTheirCommonBox) {
 #endif
   const World& w = world();
   ASSERT_FALSE(w.nodes.empty());
-  const Index step = 1;
-  for (Index k = 0; k < w.nodes.size(); k += step) {
+  for (Index k = 0; k < w.nodes.size(); ++k) {
     const ObservationNode& n = w.nodes[k];
     ConfigBox common = w.items.items[static_cast<Index>(n.items.front())].observed;
     for (int i : n.items) {
